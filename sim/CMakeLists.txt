@@ -12,13 +12,18 @@ add_library(sphlab_sim STATIC
   gravity/gravity.cpp
   gravity/point_masses.cpp
   timestep/global_step.cpp
+  timestep/individual_step.cpp
+  timestep/time_bins.cpp
   integrators/beeman.cpp
+  integrators/leapfrog.cpp
   ic/sphere.cpp
   ic/relax.cpp
   ic/distributions.cpp
   sinks/accretion.cpp
+  sinks/formation.cpp
   run/simulation.cpp
   run/diagnostics_csv.cpp
+  run/step_log.cpp
   run/runner.cpp
   scene/units.cpp
   scene/toml_reader.cpp

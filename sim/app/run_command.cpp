@@ -12,6 +12,7 @@
 #include "sim/app/progress_display.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/runner.hpp"
+#include "sim/run/step_log.hpp"
 #include "sim/scene/build.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -83,15 +84,17 @@ int run_command(const RunOptions& options) {
   if (options.frames || scene.render.write_frames) movie.frame_folder = folder / "frames";
   render::MoviePipeline pipeline(movie);
   DiagnosticsCsv csv(folder / "diagnostics.csv");
+  StepLog step_log(folder / "steps.log");
 
   const RunPlan plan{scene.end_time, scene.output_interval, scene.max_energy_error};
   const RunOutcome outcome = run_to_end(
-      sim, plan, csv,
+      sim, plan, csv, step_log,
       [&](const Simulation& s, int) { pipeline.submit(make_frame_view(s, scene)); },
       [&](const Progress& p) { display.update(p); });
   display.finish();
   pipeline.finish();
   csv.commit();
+  step_log.commit();
 
   const render::PipelineStats video = pipeline.stats();
   const Diagnostics& a = outcome.first;
@@ -106,8 +109,8 @@ int run_command(const RunOptions& options) {
   const double energy_scale =
       std::abs(a.kinetic_energy) + std::abs(a.internal_energy) + std::abs(a.potential_energy);
   fmt::print(
-      "sphlab: wrote {} ({} frames, {:.1f} s at {} fps) and {}\n"
-      "  {} steps, {:.3g} particle-steps/s on {} threads, run {:.1f} s\n"
+      "sphlab: wrote {} ({} frames, {:.1f} s at {} fps), {} and steps.log\n"
+      "  {} steps, {:.3g} particle-force evaluations/s on {} threads, run {:.1f} s\n"
       "  render {:.1f} frames/s, encode {:.1f} frames/s, simulation waited {:.2f} s for the "
       "encoder\n"
       "  energy error |E - E0| / (|E_kin| + |E_int| + |E_pot|)_0 = {:.2e} (accretion counted); "

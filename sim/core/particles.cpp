@@ -16,7 +16,8 @@ constexpr auto fields = std::make_tuple(
     &Particles::internal_energy_rate, &Particles::previous_internal_energy_rate,
     &Particles::velocity_correction, &Particles::energy_correction, &Particles::density,
     &Particles::pressure, &Particles::sound_speed, &Particles::velocity_divergence,
-    &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::id,
+    &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::time_step,
+    &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
     &Particles::body);
 
 template <class Fn>

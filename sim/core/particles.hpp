@@ -38,6 +38,15 @@ struct Particles {
   std::vector<double> potential;            // gravitational potential per unit mass, J/kg
   std::vector<std::uint32_t> neighbour_count;  // j != i with r_ij <= h_i (eq. 49's N_i)
 
+  // Time stepping (thesis §7.2). `time_step` is the step the particle's own limiters allow
+  // (eq. 56, 58, 59, and the neighbour limiter with block steps). With block steps
+  // (timestep/time_bins.hpp) the particle's current step runs from tick `step_begin` to tick
+  // `step_end` of the cycle, in bin `time_bin`.
+  std::vector<double> time_step;  // s
+  std::vector<std::int64_t> step_begin;
+  std::vector<std::int64_t> step_end;
+  std::vector<std::uint8_t> time_bin;
+
   std::vector<std::uint32_t> id;
   std::vector<std::uint16_t> body;
 
@@ -52,7 +61,8 @@ struct Particles {
 };
 
 // A gravitating point: a planet, or a sink. It feels and exerts gravity, no pressure, and may
-// absorb gas that reaches its accretion radius (sinks/accretion.hpp).
+// absorb gas that reaches its accretion radius (sinks/accretion.hpp): a planet everything that
+// touches it, a sink only gas bound to it.
 struct PointMass {
   std::string name;
   Vec3 position = Vec3::Zero();
@@ -66,6 +76,7 @@ struct PointMass {
   double accretion_radius = 0;  // gas inside it is absorbed; 0: none
   Vec3 spin = Vec3::Zero();     // angular momentum absorbed about its own centre, kg m^2/s
   bool fixed = false;           // true: an external potential that does not move
+  bool sink = false;            // formed from collapsing gas (thesis §7.3); accretes bound gas only
   std::uint16_t body = 0;
 };
 

@@ -19,6 +19,23 @@ void evaluate(const EquationOfState& eos, std::span<const double> density,
       eos);
 }
 
+void evaluate(const EquationOfState& eos, std::span<const double> density,
+              std::span<const double> internal_energy, std::span<double> pressure,
+              std::span<double> sound_speed, std::span<const std::uint32_t> indices) {
+  std::visit(
+      [&](const auto& law) {
+        const auto n = static_cast<std::ptrdiff_t>(indices.size());
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+        for (std::ptrdiff_t k = 0; k < n; ++k) {
+          const std::uint32_t i = indices[k];
+          const auto state = law(density[i], internal_energy[i]);
+          pressure[i] = state.pressure;
+          sound_speed[i] = state.sound_speed;
+        }
+      },
+      eos);
+}
+
 double initial_internal_energy(const EquationOfState& eos, double density, double fallback) {
   return std::visit(
       [&](const auto& law) -> double {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <variant>
 
@@ -85,6 +86,10 @@ using EquationOfState = std::variant<Polytrope, Isothermal, IdealGas, WadaKokubo
 void evaluate(const EquationOfState& eos, std::span<const double> density,
               std::span<const double> internal_energy, std::span<double> pressure,
               std::span<double> sound_speed);
+// The same for the particles listed in `indices` only.
+void evaluate(const EquationOfState& eos, std::span<const double> density,
+              std::span<const double> internal_energy, std::span<double> pressure,
+              std::span<double> sound_speed, std::span<const std::uint32_t> indices);
 
 // The internal energy a body of this density starts with (cold / compression energy).
 double initial_internal_energy(const EquationOfState& eos, double density, double fallback);

@@ -48,7 +48,8 @@ struct InteractionList {
 GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMoments> moments,
                                 std::span<const Vec3> position, std::span<const double> mass,
                                 const BarnesHutSettings& settings, double softening, double G,
-                                std::span<Vec3> acceleration, std::span<double> potential) {
+                                std::span<Vec3> acceleration, std::span<double> potential,
+                                const ActiveSet* targets) {
   const auto& nodes = tree.nodes();
   const std::size_t n = position.size();
   const double eps2 = softening * softening;
@@ -72,10 +73,15 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
   struct Group {
     std::uint32_t leaf, begin, end;
   };
+  const auto is_target = [&](std::uint32_t i) { return !targets || targets->contains(i); };
   std::vector<Group> groups;
   for (const std::uint32_t leaf : tree.leaves())
-    for (auto b = nodes[leaf].begin; b < nodes[leaf].end; b += settings.group_size)
-      groups.push_back({leaf, b, std::min(nodes[leaf].end, b + settings.group_size)});
+    for (auto b = nodes[leaf].begin; b < nodes[leaf].end; b += settings.group_size) {
+      const Group group{leaf, b, std::min(nodes[leaf].end, b + settings.group_size)};
+      bool any = false;  // groups without a target need no walk
+      for (auto i = group.begin; i < group.end && !any; ++i) any = is_target(i);
+      if (any) groups.push_back(group);
+    }
   const auto group_count = static_cast<std::ptrdiff_t>(groups.size());
   double interactions = 0, cell_terms_total = 0, pair_terms_total = 0;
 #pragma omp parallel reduction(+ : interactions, cell_terms_total, pair_terms_total) if (static_cast<std::ptrdiff_t>(n) > heavy_parallel_threshold)
@@ -108,7 +114,10 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
           for (int k = 0; k < node.child_count; ++k) stack.push_back(node.first_child + k);
         }
       }
+      double members = 0;
       for (auto i = group.begin; i < group.end; ++i) {
+        if (!is_target(i)) continue;
+        ++members;
         const PairSum far = gather_cells(list.x.data(), list.y.data(), list.z.data(), list.m.data(),
                                          list.qxx.data(), list.qxy.data(), list.qxz.data(),
                                          list.qyy.data(), list.qyz.data(), list.qzz.data(),
@@ -120,13 +129,13 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
         acceleration[i] += G * Vec3(far.ax + near.ax, far.ay + near.ay, far.az + near.az);
         potential[i] = G * (far.phi + near.phi);
       }
-      const double members = group.end - group.begin;
       cell_terms_total += members * list.m.size();
       pair_terms_total += members * (list.pm.size() - 1);
       interactions += members * (list.m.size() + list.pm.size() - 1);
     }
   }
-  return {n == 0 ? 0.0 : interactions / static_cast<double>(n), cell_terms_total, pair_terms_total};
+  const auto evaluated = static_cast<double>(targets ? targets->size() : n);
+  return {evaluated == 0 ? 0.0 : interactions / evaluated, cell_terms_total, pair_terms_total};
 }
 
 }  // namespace sphlab::gravity

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <span>
 
+#include "sim/core/active_set.hpp"
 #include "sim/core/vec.hpp"
 #include "sim/gravity/multipoles.hpp"
 #include "sim/tree/octree.hpp"
@@ -35,10 +36,13 @@ struct GravityStats {
 // holds for each of them, and the resulting list is summed for each in vectorised loops. Monopole, or
 // monopole plus quadrupole. Forces are not symmetric between particles, so total momentum is
 // not conserved (thesis §10.4).
-// Arrays in tree order; adds to `acceleration`, overwrites `potential`.
+// Arrays in tree order; adds to `acceleration`, overwrites `potential`. With `targets`, only the
+// groups holding a target walk the tree, and only the targets' values are written (every particle
+// is still a source): the cost is proportional to the number of targets.
 GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMoments> moments,
                                 std::span<const Vec3> position, std::span<const double> mass,
                                 const BarnesHutSettings& settings, double softening, double G,
-                                std::span<Vec3> acceleration, std::span<double> potential);
+                                std::span<Vec3> acceleration, std::span<double> potential,
+                                const ActiveSet* targets = nullptr);
 
 }  // namespace sphlab::gravity

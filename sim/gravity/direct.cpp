@@ -8,8 +8,10 @@
 namespace sphlab::gravity {
 
 void direct_gravity(std::span<const Vec3> position, std::span<const double> mass, double softening,
-                    double G, std::span<Vec3> acceleration, std::span<double> potential) {
+                    double G, std::span<Vec3> acceleration, std::span<double> potential,
+                    const ActiveSet* targets) {
   const auto n = static_cast<std::ptrdiff_t>(position.size());
+  const auto target_count = static_cast<std::ptrdiff_t>(loop_count(targets, position.size()));
   // Sources as separate coordinate arrays so that the inner loop vectorises.
   std::vector<double> xs(n), ys(n), zs(n);
   for (std::ptrdiff_t j = 0; j < n; ++j) {
@@ -18,8 +20,9 @@ void direct_gravity(std::span<const Vec3> position, std::span<const double> mass
     zs[j] = position[j].z();
   }
   const double eps2 = softening * softening;
-#pragma omp parallel for schedule(dynamic, 64) if (n > heavy_parallel_threshold)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(dynamic, 64) if (target_count > heavy_parallel_threshold)
+  for (std::ptrdiff_t k = 0; k < target_count; ++k) {
+    const auto i = static_cast<std::ptrdiff_t>(particle_at(targets, k));
     const double xi = xs[i], yi = ys[i], zi = zs[i];
     double ax = 0, ay = 0, az = 0, phi = 0;
 #pragma omp simd reduction(+ : ax, ay, az, phi)

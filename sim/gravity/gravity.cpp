@@ -17,7 +17,9 @@ const char* method_name(const Method& method) {
 GravityStats self_gravity(const Method& method, const tree::Octree& tree,
                           std::span<const Vec3> position, std::span<const double> mass,
                           double softening, double G, std::span<Vec3> acceleration,
-                          std::span<double> potential, Workspace& workspace) {
+                          std::span<double> potential, Workspace& workspace,
+                          const ActiveSet* targets) {
+  if (targets && targets->is_all()) targets = nullptr;
   struct Dispatch {
     const tree::Octree& tree;
     std::span<const Vec3> position;
@@ -26,24 +28,27 @@ GravityStats self_gravity(const Method& method, const tree::Octree& tree,
     std::span<Vec3> acceleration;
     std::span<double> potential;
     Workspace& workspace;
+    const ActiveSet* targets;
 
     GravityStats operator()(const DirectSettings&) const {
-      direct_gravity(position, mass, softening, G, acceleration, potential);
+      direct_gravity(position, mass, softening, G, acceleration, potential, targets);
       return {static_cast<double>(position.size()) - 1.0};
     }
     GravityStats operator()(const BarnesHutSettings& settings) const {
       workspace.moments = compute_moments(tree, position, mass);
       return barnes_hut_gravity(tree, workspace.moments, position, mass, settings, softening, G,
-                                acceleration, potential);
+                                acceleration, potential, targets);
     }
     GravityStats operator()(const FmmSettings& settings) const {
+      if (targets) return (*this)(subset_walk);
       workspace.moments = compute_moments(tree, position, mass);
       return fmm_gravity(tree, workspace.moments, position, mass, settings, softening, G,
                          acceleration, potential, workspace.fmm);
     }
   };
   return std::visit(
-      Dispatch{tree, position, mass, softening, G, acceleration, potential, workspace}, method);
+      Dispatch{tree, position, mass, softening, G, acceleration, potential, workspace, targets},
+      method);
 }
 
 }  // namespace sphlab::gravity

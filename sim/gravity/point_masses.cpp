@@ -8,7 +8,7 @@
 namespace sphlab::gravity {
 
 double point_mass_gravity(Particles& gas, std::vector<PointMass>& points, double gas_softening,
-                          double G) {
+                          double G, const ActiveSet* active) {
   const auto n = static_cast<std::ptrdiff_t>(gas.size());
   for (auto& point : points) {
     const double eps = std::max(gas_softening, point.softening);
@@ -20,8 +20,10 @@ double point_mass_gravity(Particles& gas, std::vector<PointMass>& points, double
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const Vec3 d = xp - gas.position[i];
       const PlummerPair k = plummer(d.squaredNorm(), eps2);
-      gas.acceleration[i] += G * mp * k.inverse_cube * d;
-      gas.potential[i] -= G * mp * k.inverse_distance;
+      if (!active || active->contains(i)) {
+        gas.acceleration[i] += G * mp * k.inverse_cube * d;
+        gas.potential[i] -= G * mp * k.inverse_distance;
+      }
       const Vec3 pull = -G * gas.mass[i] * k.inverse_cube * d;
       fx += pull.x();
       fy += pull.y();

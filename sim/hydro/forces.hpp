@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/core/active_set.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/kernels/spiky.hpp"
@@ -67,14 +68,15 @@ inline PairSide side_of(const Particles& p, std::size_t i) {
 }
 
 // Pressure and viscous accelerations, the heating rate, the velocity divergence and max |mu_ij|
-// for every particle (gather: each particle sums over its own neighbour list). Overwrites
-// acceleration and internal_energy_rate; gravity is added afterwards.
+// for every particle, or every active one (gather: each particle sums over its own neighbour
+// list). Overwrites acceleration and internal_energy_rate; gravity is added afterwards.
 template <class GradientKernel = kernels::Spiky>
 void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
-                          const Viscosity& visc) {
-  const auto n = static_cast<std::ptrdiff_t>(p.size());
+                          const Viscosity& visc, const ActiveSet* active = nullptr) {
+  const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::size_t i = particle_at(active, k);
     const PairSide self = side_of(p, i);
     Vec3 acceleration = Vec3::Zero();
     double energy_rate = 0, divergence = 0, max_mu = 0;

@@ -16,6 +16,9 @@ RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
   report.dynamical_time = std::sqrt(radius * radius * radius / (physics.gravity.G * mass));
   physics.damping_time = settings.damping_dynamical_times * report.dynamical_time;
   physics.gravity.enabled = true;
+  physics.sinks.enabled = false;  // a body settling into equilibrium must not collapse into sinks
+  // Every particle settles: global steps, so that each step's diagnostics are exact.
+  if (auto* leapfrog = std::get_if<LeapfrogIntegrator>(&physics.integrator)) leapfrog->block = false;
 
   Simulation sim(physics, std::move(body), {});
   sim.initialise(true);

@@ -6,6 +6,7 @@
 #include "sim/eos/eos.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/hydro/forces.hpp"
+#include "sim/sinks/formation.hpp"
 #include "sim/smoothing/adaptive_h.hpp"
 #include "sim/timestep/global_step.hpp"
 
@@ -26,8 +27,15 @@ struct GravityConfig {
   double G = constants::G;
 };
 
+// Beeman's predictor-corrector (thesis eq. 60), every particle taking the globally smallest step.
 struct BeemanIntegrator {};
-using Integrator = std::variant<BeemanIntegrator>;
+// Kick-drift-kick leapfrog (integrators/leapfrog.hpp). Global: every particle takes the smallest
+// of the individual steps (eq. 56, 58, 59). Block: each takes its own, rounded down to a
+// power-of-two division of max_dt (thesis §7.2.4), with Saitoh & Makino's limiter.
+struct LeapfrogIntegrator {
+  bool block = false;
+};
+using Integrator = std::variant<BeemanIntegrator, LeapfrogIntegrator>;
 
 struct PhysicsConfig {
   HydroConfig hydro;
@@ -35,6 +43,7 @@ struct PhysicsConfig {
   GravityConfig gravity;
   Integrator integrator = BeemanIntegrator{};
   timestep::Settings timestep;
+  sinks::SinkSettings sinks;
   int leaf_size = 32;  // particles per octree leaf (neighbour search and gravity share the tree)
   // Relaxation only: a drag a -= v / damping_time that lets a body settle into equilibrium
   // (thesis §9.2, "a dampened integrator"). 0: off.

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace sphlab {
 
@@ -29,54 +30,62 @@ std::string check_health(const Diagnostics& d, const Diagnostics& first, double 
 
 }  // namespace
 
-RunOutcome run_to_end(Simulation& sim, const RunPlan& plan, DiagnosticsCsv& csv,
+RunOutcome run_to_end(Simulation& sim, const RunPlan& plan, DiagnosticsCsv& csv, StepLog& step_log,
                       const std::function<void(const Simulation&, int)>& on_output,
                       const std::function<void(const Progress&)>& on_progress) {
   const auto start = std::chrono::steady_clock::now();
   RunOutcome outcome;
-  const std::size_t n = sim.gas().size();
   outcome.first = outcome.last = sim.diagnostics();
   const Diagnostics& first = outcome.first;
   double energy_scale =
       std::abs(first.kinetic_energy) + std::abs(first.internal_energy) + std::abs(first.potential_energy);
   if (!(energy_scale > 0)) energy_scale = 1;
 
-  csv.write(first, sim.steps(), n);
+  csv.write(first, sim.steps(), sim.gas().size());
   on_output(sim, 0);
   outcome.outputs = 1;
 
   const double t0 = sim.time();
-  const double first_dt = sim.allowed_dt();
+  const double first_dt = sim.smallest_step();
   double last_report = -1;
   for (int k = 1;; ++k) {
     const double target = t0 + k * plan.output_interval;
     if (target > plan.end_time * (1 + 1e-12) + 1e-300) break;
     while (sim.time() < target - 1e-9 * plan.output_interval) {
-      const double allowed = sim.allowed_dt();
-      if (!(allowed > 0) || !std::isfinite(allowed) ||
-          allowed < plan.dt_collapse_factor * first_dt) {
+      const double smallest = sim.smallest_step();
+      if (!(smallest > 0) || !std::isfinite(smallest) ||
+          smallest < plan.dt_collapse_factor * first_dt) {
         outcome.stable = false;
         outcome.diagnosis = fmt::format(
             "time step collapsed to {:.3e} s at t = {:.6e} s (the first step was {:.3e} s): "
-            "particles are too close or too fast for the limiters", allowed, sim.time(), first_dt);
+            "particles are too close or too fast for the limiters", smallest, sim.time(), first_dt);
         break;
       }
-      // Equal steps that land exactly on the output time.
-      const double remaining = target - sim.time();
-      const double steps_left = std::ceil(remaining / allowed * (1 - 1e-12));
-      sim.step(remaining / steps_left);
-      outcome.particle_steps += static_cast<double>(n);
-      const Diagnostics d = sim.diagnostics();
-      if (std::string problem = check_health(d, first, energy_scale, plan.max_energy_error);
-          !problem.empty()) {
-        outcome.stable = false;
-        outcome.diagnosis = std::move(problem);
-        break;
+      // Equal (global) steps or block cycles that land exactly on the output time; inside a
+      // block cycle the simulation keeps to the cycle it began.
+      double cap = std::numeric_limits<double>::infinity();
+      if (sim.synchronised()) {
+        const double remaining = target - sim.time();
+        cap = remaining / std::ceil(remaining / sim.allowed_dt() * (1 - 1e-12));
       }
+      const auto step_start = std::chrono::steady_clock::now();
+      const double dt = sim.step(cap);
+      step_log.write(sim.steps(), sim.time(), dt, sim.last_active(), sim.occupied_bins(),
+                     seconds_since(step_start));
+      outcome.particle_steps += static_cast<double>(sim.last_active());
+      if (sim.synchronised())
+        if (std::string problem =
+                check_health(sim.diagnostics(), first, energy_scale, plan.max_energy_error);
+            !problem.empty()) {
+          outcome.stable = false;
+          outcome.diagnosis = std::move(problem);
+          break;
+        }
       const double wall = seconds_since(start);
       if (wall - last_report >= 0.25) {
         last_report = wall;
-        Progress progress{sim.time(), plan.end_time, sim.steps(), n, wall, -1, outcome.outputs};
+        Progress progress{sim.time(), plan.end_time, sim.steps(), sim.gas().size(), wall, -1,
+                          outcome.outputs};
         const double done = (sim.time() - t0) / (plan.end_time - t0);
         if (done > 0.01) progress.eta_seconds = wall * (1 - done) / done;
         on_progress(progress);
@@ -84,13 +93,14 @@ RunOutcome run_to_end(Simulation& sim, const RunPlan& plan, DiagnosticsCsv& csv,
     }
     if (!outcome.stable) break;
     outcome.last = sim.diagnostics();
-    csv.write(outcome.last, sim.steps(), n);
+    csv.write(outcome.last, sim.steps(), sim.gas().size());
     on_output(sim, k);
     ++outcome.outputs;
   }
   outcome.steps = sim.steps();
   outcome.wall_seconds = seconds_since(start);
-  on_progress({sim.time(), plan.end_time, sim.steps(), n, outcome.wall_seconds, 0, outcome.outputs, true});
+  on_progress({sim.time(), plan.end_time, sim.steps(), sim.gas().size(), outcome.wall_seconds, 0,
+               outcome.outputs, true});
   return outcome;
 }
 

@@ -5,6 +5,7 @@
 
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/simulation.hpp"
+#include "sim/run/step_log.hpp"
 
 namespace sphlab {
 
@@ -32,15 +33,16 @@ struct RunOutcome {
   long steps = 0;
   int outputs = 0;
   double wall_seconds = 0;
-  double particle_steps = 0;  // sum over steps of the particles advanced
+  double particle_steps = 0;  // sum over steps of the particles whose forces were evaluated
   Diagnostics first, last;    // at the first and the last good output
 };
 
 // Steps the simulation to the end time, landing exactly on every output time, where it writes a
-// diagnostics row and calls `on_output`. Stops early, with a diagnosis, if the state goes
-// non-finite, the time step collapses or the total energy jumps beyond the plan's bound; the
-// outputs written so far are kept.
-RunOutcome run_to_end(Simulation& sim, const RunPlan& plan, DiagnosticsCsv& csv,
+// diagnostics row and calls `on_output`; every step (sub-step with block steps) gets a line in
+// `step_log`. Stops early, with a diagnosis, if the state goes non-finite, the time step
+// collapses or the total energy jumps beyond the plan's bound; the outputs written so far are
+// kept. With block steps the state is checked where the particles are synchronised.
+RunOutcome run_to_end(Simulation& sim, const RunPlan& plan, DiagnosticsCsv& csv, StepLog& step_log,
                       const std::function<void(const Simulation&, int output_index)>& on_output,
                       const std::function<void(const Progress&)>& on_progress);
 

@@ -1,40 +1,66 @@
 #include "sim/run/simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 #include "sim/gravity/point_masses.hpp"
 #include "sim/hydro/density.hpp"
 #include "sim/hydro/forces.hpp"
 #include "sim/integrators/beeman.hpp"
+#include "sim/integrators/leapfrog.hpp"
 #include "sim/sinks/accretion.hpp"
+#include "sim/sinks/formation.hpp"
+#include "sim/timestep/individual_step.hpp"
 
 namespace sphlab {
+
+using timestep::Tick;
 
 Simulation::Simulation(PhysicsConfig config, Particles gas, std::vector<PointMass> points)
     : config_(std::move(config)), gas_(std::move(gas)), points_(std::move(points)) {}
 
-void Simulation::build_tree() { gas_.permute(tree_.build(gas_.position, config_.leaf_size)); }
+bool Simulation::block_steps() const {
+  const auto* leapfrog = std::get_if<LeapfrogIntegrator>(&config_.integrator);
+  return leapfrog && leapfrog->block;
+}
+
+hydro::Viscosity Simulation::viscosity() const {
+  hydro::Viscosity viscosity = config_.hydro.viscosity;
+  if (!config_.hydro.viscosity_enabled) viscosity.alpha = viscosity.beta = 0;
+  return viscosity;
+}
+
+void Simulation::build_tree() {
+  const bool tree_gravity =
+      config_.gravity.enabled &&
+      !std::holds_alternative<gravity::DirectSettings>(config_.gravity.method);
+  if (hydro_on() || (tree_gravity && gas_.size() > 0))
+    gas_.permute(tree_.build(gas_.position, config_.leaf_size));
+}
 
 void Simulation::find_neighbours() {
-  build_tree();
-  tree::find_neighbours(tree_, gas_.position, gas_.smoothing_length, neighbours_);
+  tree::find_neighbours(tree_, gas_.position, gas_.smoothing_length, neighbours_,
+                        active_.is_all() ? nullptr : &active_);
 }
 
 int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_sweeps) {
+  active_.select_all(gas_.size());
   int sweeps = 0;
-  if (config_.hydro.enabled && gas_.size() > 0) {
+  if (hydro_on()) {
     // Figure 11: from any starting h, eq. (49) reaches the target neighbour number in a few
     // sweeps. Counts are integers, so single particles keep stepping between neighbouring
     // counts (a change of ~0.3% for one neighbour at N = 57); converged means the mean change
     // of h per sweep is below 0.1%.
     while (sweeps < max_relaxation_sweeps) {
+      build_tree();
       find_neighbours();
       hydro::compute_density(gas_, neighbours_);
       ++sweeps;
       if (smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing).mean < 1e-3) break;
     }
     if (internal_energy_from_eos) {
+      build_tree();
       find_neighbours();
       hydro::compute_density(gas_, neighbours_);
       for (std::size_t i = 0; i < gas_.size(); ++i)
@@ -42,81 +68,252 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
             eos::initial_internal_energy(config_.eos, gas_.density[i], gas_.internal_energy[i]);
     }
   }
+  build_tree();
   compute_forces(false);
-  update_limits();
+  if (leapfrog())
+    assign_steps();
+  else
+    update_limits();
   return sweeps;
 }
 
+// Forces for the active particles at the current positions: hydro (with the inactive neighbours'
+// predicted state), self-gravity and the point masses. The point masses' accelerations are
+// complete (they feel all the gas); the potential energy only when every particle is active.
 void Simulation::compute_forces(bool adapt_smoothing) {
-  const HydroConfig& hydro_config = config_.hydro;
-  if (hydro_config.enabled && gas_.size() > 0) {
-    if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, hydro_config.smoothing);
+  const ActiveSet* active = active_.is_all() ? nullptr : &active_;
+  const auto indices = active_.indices();
+  if (hydro_on()) {
+    if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing, active);
     find_neighbours();
-    hydro::compute_density(gas_, neighbours_);
-    eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure,
-                  gas_.sound_speed);
-    hydro::Viscosity viscosity = hydro_config.viscosity;
-    if (!hydro_config.viscosity_enabled) viscosity.alpha = viscosity.beta = 0;
-    hydro::compute_hydro_forces(gas_, neighbours_, viscosity);
+    if (active) refresh_inactive_neighbours();
+    hydro::compute_density(gas_, neighbours_, active);
+    eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
+                  indices);
+    hydro::compute_hydro_forces(gas_, neighbours_, viscosity(), active);
   } else {
-    std::fill(gas_.acceleration.begin(), gas_.acceleration.end(), Vec3::Zero());
-    std::fill(gas_.internal_energy_rate.begin(), gas_.internal_energy_rate.end(), 0.0);
+    for (const std::uint32_t i : indices) {
+      gas_.acceleration[i] = Vec3::Zero();
+      gas_.internal_energy_rate[i] = 0;
+    }
   }
-  std::fill(gas_.potential.begin(), gas_.potential.end(), 0.0);
+  for (const std::uint32_t i : indices) gas_.potential[i] = 0;
   for (auto& point : points_) point.acceleration = Vec3::Zero();
 
-  potential_energy_ = 0;
   const GravityConfig& gravity = config_.gravity;
   if (gravity.enabled) {
-    const bool tree_needed = !std::holds_alternative<gravity::DirectSettings>(gravity.method);
-    if (tree_needed && !(hydro_config.enabled && gas_.size() > 0)) build_tree();
     gravity::self_gravity(gravity.method, tree_, gas_.position, gas_.mass, gravity.softening,
-                          gravity.G, gas_.acceleration, gas_.potential, gravity_workspace_);
+                          gravity.G, gas_.acceleration, gas_.potential, gravity_workspace_, active);
     double self_energy = 0;  // (1/2) sum m phi: each pair once
-    for (std::size_t i = 0; i < gas_.size(); ++i) self_energy += 0.5 * gas_.mass[i] * gas_.potential[i];
+    if (!active)
+      for (std::size_t i = 0; i < gas_.size(); ++i)
+        self_energy += 0.5 * gas_.mass[i] * gas_.potential[i];
     const double pair_energy =
-        gravity::point_mass_gravity(gas_, points_, gravity.softening, gravity.G);
-    double total = 0;  // gas potentials now include the point masses: count those pairs once
-    for (std::size_t i = 0; i < gas_.size(); ++i) total += gas_.mass[i] * gas_.potential[i];
-    potential_energy_ = total - self_energy + pair_energy;
+        gravity::point_mass_gravity(gas_, points_, gravity.softening, gravity.G, active);
+    if (!active) {
+      double total = 0;  // gas potentials now include the point masses: count those pairs once
+      for (std::size_t i = 0; i < gas_.size(); ++i) total += gas_.mass[i] * gas_.potential[i];
+      potential_energy_ = total - self_energy + pair_energy;
+    }
   }
 
   if (config_.damping_time > 0) {
     const double rate = 1.0 / config_.damping_time;
-    for (std::size_t i = 0; i < gas_.size(); ++i) gas_.acceleration[i] -= rate * gas_.velocity[i];
+    for (const std::uint32_t i : indices) gas_.acceleration[i] -= rate * gas_.velocity[i];
   }
 }
 
+// The inactive particles in an active particle's sums contribute their predicted density and
+// internal energy (integrators/leapfrog.hpp): their pressure and sound speed follow from those.
+void Simulation::refresh_inactive_neighbours() {
+  flags_.assign(gas_.size(), 0);
+  listed_.clear();
+  for (const std::uint32_t i : active_.indices())
+    for (const std::uint32_t j : neighbours_.of(i))
+      if (!active_.contains(j) && !flags_[j]) {
+        flags_[j] = 1;
+        listed_.push_back(j);
+      }
+  eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
+                listed_);
+}
+
 void Simulation::update_limits() {
-  const double softening = config_.gravity.enabled ? config_.gravity.softening : 0.0;
-  limits_ = timestep::global_limits(gas_, config_.hydro.viscosity, config_.hydro.enabled,
-                                    softening, config_.timestep);
+  limits_ = timestep::global_limits(gas_, viscosity(), config_.hydro.enabled, softening(),
+                                    config_.timestep);
 }
 
 double Simulation::allowed_dt() const {
   const auto& settings = config_.timestep;
-  if (settings.fixed_dt > 0) return settings.fixed_dt;
-  double dt = limits_.smallest();
+  if (settings.fixed_dt > 0 && !block_steps()) return settings.fixed_dt;
+  double dt = leapfrog() ? smallest_step() : limits_.smallest();
+  if (block_steps()) {
+    // The longest bin: max_dt, or without one the longest step any particle allows.
+    dt = 0;
+    for (const double step : gas_.time_step) dt = std::max(dt, step);
+    if (gas_.size() == 0) dt = point_step_;
+  }
   if (settings.max_dt > 0) dt = std::min(dt, settings.max_dt);
   return dt;
 }
 
+double Simulation::smallest_step() const {
+  if (!leapfrog()) return allowed_dt();
+  double dt = point_step_;
+  for (const double step : gas_.time_step) dt = std::min(dt, step);
+  return dt;
+}
+
+std::vector<std::size_t> Simulation::bin_counts() const {
+  std::vector<std::size_t> counts;
+  for (const std::uint8_t bin : gas_.time_bin) {
+    if (bin >= counts.size()) counts.resize(bin + 1, 0);
+    ++counts[bin];
+  }
+  return counts;
+}
+
+int Simulation::occupied_bins() const {
+  const auto counts = bin_counts();
+  return static_cast<int>(
+      std::count_if(counts.begin(), counts.end(), [](std::size_t c) { return c > 0; }));
+}
+
 double Simulation::step(double dt_cap) {
+  const double dt = leapfrog() ? step_leapfrog(dt_cap) : step_beeman(dt_cap);
+  dt_previous_ = dt;
+  ++steps_;
+  return dt;
+}
+
+double Simulation::step_beeman(double dt_cap) {
   const double dt = std::min(allowed_dt(), dt_cap);
   integrators::beeman_predict(gas_, points_, dt, dt_previous_);
   time_ += dt;
+  build_tree();
+  active_.select_all(gas_.size());
   compute_forces(true);
   integrators::beeman_correct(gas_, points_, dt);
-  if (config_.gravity.enabled) {
-    const sinks::AccretionResult accreted =
-        sinks::accrete(gas_, points_, config_.gravity.softening, config_.gravity.G);
-    accreted_energy_ += accreted.energy_removed;
-    accreted_particles_ += accreted.absorbed;
-  }
-  dt_previous_ = dt;
-  ++steps_;
+  last_active_ = gas_.size();
+  form_sinks_and_accrete();
   update_limits();
   return dt;
+}
+
+// One sub-step (thesis §7.2.4, Figure 15): every particle drifts to the next tick at which some
+// step ends; those particles get new forces, their closing kick and new steps.
+double Simulation::step_leapfrog(double dt_cap) {
+  if (!in_cycle_) begin_cycle(dt_cap);
+  const Tick next = next_tick();
+  const double dt = static_cast<double>(next - now_) * tick_seconds_;
+  integrators::drift(gas_, now_, next, tick_seconds_);
+  integrators::drift_points(points_, dt);
+  now_ = next;
+  in_cycle_ = now_ < timestep::cycle_ticks;
+  time_ = in_cycle_ ? cycle_start_ + static_cast<double>(now_) * tick_seconds_
+                    : cycle_start_ + cycle_length_;
+
+  build_tree();
+  active_.select(gas_.size(), [&](std::size_t i) { return gas_.step_end[i] == now_; });
+  for (const std::uint32_t i : active_.indices()) {
+    gas_.previous_acceleration[i] = gas_.acceleration[i];
+    gas_.previous_internal_energy_rate[i] = gas_.internal_energy_rate[i];
+  }
+  for (auto& point : points_) point.previous_acceleration = point.acceleration;
+  compute_forces(true);
+  integrators::close_kicks(gas_, active_, now_, tick_seconds_);
+  integrators::close_point_kicks(points_, dt);
+  last_active_ = active_.size();
+  assign_steps();
+  form_sinks_and_accrete();
+  return dt;
+}
+
+void Simulation::begin_cycle(double dt_cap) {
+  cycle_length_ = std::min(allowed_dt(), dt_cap);
+  cycle_start_ = time_;
+  tick_seconds_ = cycle_length_ / static_cast<double>(timestep::cycle_ticks);
+  now_ = 0;
+  in_cycle_ = true;
+  const bool block = block_steps();
+  auto bin_of = [&](double dt) {
+    return block ? std::min(timestep::bin_for_step(dt, cycle_length_), timestep::max_depth) : 0;
+  };
+  for (std::size_t i = 0; i < gas_.size(); ++i) {
+    gas_.time_bin[i] = static_cast<std::uint8_t>(bin_of(gas_.time_step[i]));
+    gas_.step_begin[i] = 0;
+    gas_.step_end[i] = timestep::bin_ticks(gas_.time_bin[i]);
+  }
+  point_bin_ = bin_of(point_step_);
+}
+
+Tick Simulation::next_tick() const {
+  // The point masses are kicked at every sub-step, and at least on their own bin's boundaries.
+  const Tick point_step = timestep::bin_ticks(point_bin_);
+  Tick next = points_.empty() ? timestep::cycle_ticks : (now_ / point_step + 1) * point_step;
+  for (const Tick end : gas_.step_end) next = std::min(next, end);
+  return next;
+}
+
+// The active particles' own steps (eq. 56, 58, 59), Saitoh & Makino's limiter with block steps,
+// and, inside a cycle, their new bins and the waking of neighbours with too long steps. At the
+// end of a cycle the bins wait for the next cycle's length (begin_cycle).
+void Simulation::assign_steps() {
+  timestep::particle_steps(gas_, active_, viscosity(), hydro_on(), softening(), config_.timestep);
+  point_step_ = std::numeric_limits<double>::infinity();
+  for (const auto& point : points_)
+    point_step_ =
+        std::min(point_step_, timestep::point_mass_step(point, softening(), config_.timestep));
+  if (!block_steps()) return;
+  const bool limiter = config_.timestep.timestep_limiter && hydro_on();
+  if (limiter) {
+    neighbour_steps_.resize(gas_.size());
+    for (std::size_t j = 0; j < gas_.size(); ++j)
+      neighbour_steps_[j] =
+          static_cast<double>(gas_.step_end[j] - gas_.step_begin[j]) * tick_seconds_;
+    timestep::limit_by_neighbours(gas_.time_step, neighbour_steps_, active_, neighbours_);
+  }
+  if (!in_cycle_) return;
+  assign_bins();
+  if (!limiter) return;
+  for (const timestep::Wake& wake :
+       timestep::find_wakes(gas_.step_begin, gas_.step_end, active_, neighbours_)) {
+    integrators::shorten_step(gas_, wake.particle, wake.new_end, now_, tick_seconds_);
+    // It now ends on the grid of the bin whose step is new_end - now.
+    gas_.time_bin[wake.particle] = static_cast<std::uint8_t>(
+        timestep::max_depth - std::countr_zero(static_cast<std::uint64_t>(wake.new_end - now_)));
+  }
+}
+
+// Inside a cycle: each active particle's largest power-of-two bin not above its step, moved up
+// only where its new step starts on that bin's boundary.
+void Simulation::assign_bins() {
+  for (const std::uint32_t i : active_.indices()) {
+    const int wanted =
+        std::min(timestep::bin_for_step(gas_.time_step[i], cycle_length_), timestep::max_depth);
+    const int bin = timestep::aligned_bin(wanted, now_);
+    gas_.time_bin[i] = static_cast<std::uint8_t>(bin);
+    gas_.step_begin[i] = now_;
+    gas_.step_end[i] = now_ + timestep::bin_ticks(bin);
+  }
+  point_bin_ = std::min(timestep::bin_for_step(point_step_, cycle_length_), timestep::max_depth);
+}
+
+// New sinks from the active gas (thesis §7.3), then accretion of active gas onto the points;
+// what they absorbed leaves the gas.
+void Simulation::form_sinks_and_accrete() {
+  if (!config_.gravity.enabled) return;
+  const double eps = config_.gravity.softening, G = config_.gravity.G;
+  flags_.assign(gas_.size(), 0);
+  sinks::AccretionResult result;
+  if (config_.sinks.enabled && hydro_on())
+    result += sinks::form_sinks(gas_, points_, neighbours_, active_, config_.sinks, eps, G, flags_);
+  result += sinks::accrete(gas_, points_, eps, G, active_.is_all() ? nullptr : &active_,
+                           config_.sinks.angular_momentum_check, flags_);
+  if (result.absorbed > 0) gas_.remove_if(flags_);
+  accreted_energy_ += result.energy_removed;
+  accreted_particles_ += result.absorbed;
+  sinks_formed_ += result.sinks_formed;
 }
 
 Diagnostics Simulation::diagnostics() const {
@@ -145,8 +342,10 @@ Diagnostics Simulation::diagnostics() const {
     d.momentum += point.mass * point.velocity;
     d.angular_momentum += point.mass * point.position.cross(point.velocity) + point.spin;
   }
-  if (gas_.size() > 0) d.mean_neighbours = neighbours / static_cast<double>(gas_.size());
-  else d.min_smoothing_length = 0;
+  if (gas_.size() > 0)
+    d.mean_neighbours = neighbours / static_cast<double>(gas_.size());
+  else
+    d.min_smoothing_length = 0;
   return d;
 }
 

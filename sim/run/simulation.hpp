@@ -2,8 +2,10 @@
 
 #include <vector>
 
+#include "sim/core/active_set.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
+#include "sim/timestep/time_bins.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
 
@@ -29,27 +31,52 @@ struct Diagnostics {
 };
 
 // Advances gas particles and point masses with the modules the configuration turns on.
-// The step: predict, then (new h by eq. 49, octree, neighbours, density, EOS, pressure and
-// viscous forces with heating, gravity), then correct and choose the next time step.
+// A step: move the particles (Beeman's predictor, or the leapfrog's drift), then for the
+// particles whose step ends now (all of them with global steps): new h by eq. 49, octree,
+// neighbours, density, EOS, pressure and viscous forces with heating, gravity; then correct
+// (Beeman) or kick (leapfrog), form sinks and accrete, and choose the next time steps.
+//
+// With block steps (LeapfrogIntegrator::block) time advances in cycles of allowed_dt(): every
+// particle steps a power-of-two division of the cycle (timestep/time_bins.hpp) and a call to
+// step() goes to the next tick at which some particle's step ends. Particles between kicks
+// carry what integrators/leapfrog.hpp describes (drifted positions; predicted velocity,
+// internal energy and density; pressure and sound speed from the EOS of those whenever an active
+// particle has them as neighbours).
 class Simulation {
  public:
   Simulation(PhysicsConfig config, Particles gas, std::vector<PointMass> points);
 
   // Relaxes the smoothing lengths to the target neighbour number (thesis §7.1, Figure 11) and
-  // evaluates the first forces. With `internal_energy_from_eos`, each particle's u starts at
-  // the EOS's cold/compression energy for its SPH density. Returns the relaxation sweeps used.
+  // evaluates the first forces and time steps. With `internal_energy_from_eos`, each particle's u
+  // starts at the EOS's cold/compression energy for its SPH density. Returns the relaxation
+  // sweeps used.
   int initialise(bool internal_energy_from_eos = false, int max_relaxation_sweeps = 60);
 
-  // Takes one step of at most `dt_cap` seconds; returns the step taken.
+  // Advances to the next time at which some particles' steps end; returns how far. With global
+  // steps that is one step of min(allowed_dt(), dt_cap). With block steps it is one sub-step of
+  // a cycle; when the particles are synchronised a new cycle of min(allowed_dt(), dt_cap) begins
+  // (inside a cycle dt_cap is not used).
   double step(double dt_cap);
 
-  // The time step the limiters allow now (thesis §7.2).
+  // Whether every particle's step has ended at the current time: always with global steps, at
+  // the end of each cycle with block steps. diagnostics() is exact only then.
+  bool synchronised() const { return !in_cycle_; }
+  // The longest the next synchronised step (a global step, a block cycle) may be.
   double allowed_dt() const;
+  // The smallest step any particle's limiters allow now (for the collapse check).
+  double smallest_step() const;
 
   Diagnostics diagnostics() const;
   double time() const { return time_; }
   void set_time(double t) { time_ = t; }
   long steps() const { return steps_; }
+  // Gas particles whose forces the last step evaluated.
+  std::size_t last_active() const { return last_active_; }
+  // Particles per time bin now (index: bin; block steps), the point masses not counted.
+  std::vector<std::size_t> bin_counts() const;
+  int occupied_bins() const;
+  // The length of the current block cycle (s): bin k steps cycle_length() / 2^k.
+  double cycle_length() const { return cycle_length_; }
   const Particles& gas() const { return gas_; }
   Particles& gas() { return gas_; }
   const std::vector<PointMass>& points() const { return points_; }
@@ -58,12 +85,28 @@ class Simulation {
   timestep::Limits limits() const { return limits_; }
   double last_dt() const { return dt_previous_; }
   std::size_t accreted_particles() const { return accreted_particles_; }
+  std::size_t sinks_formed() const { return sinks_formed_; }
 
  private:
-  void compute_forces(bool adapt_smoothing);
+  bool leapfrog() const { return std::holds_alternative<LeapfrogIntegrator>(config_.integrator); }
+  bool block_steps() const;
+  bool hydro_on() const { return config_.hydro.enabled && gas_.size() > 0; }
+  hydro::Viscosity viscosity() const;
+  double softening() const { return config_.gravity.enabled ? config_.gravity.softening : 0.0; }
+
+  double step_beeman(double dt_cap);
+  double step_leapfrog(double dt_cap);
+  void begin_cycle(double dt_cap);
+  timestep::Tick next_tick() const;
+  void assign_steps();
+  void assign_bins();
+
   void build_tree();
-  void update_limits();
   void find_neighbours();
+  void refresh_inactive_neighbours();
+  void compute_forces(bool adapt_smoothing);
+  void form_sinks_and_accrete();
+  void update_limits();
 
   PhysicsConfig config_;
   Particles gas_;
@@ -71,13 +114,27 @@ class Simulation {
   tree::Octree tree_;
   tree::NeighbourLists neighbours_;
   gravity::Workspace gravity_workspace_;
+  ActiveSet active_;
   double time_ = 0;
   double dt_previous_ = 0;
   long steps_ = 0;
+  std::size_t last_active_ = 0;
   double potential_energy_ = 0;
   double accreted_energy_ = 0;
   std::size_t accreted_particles_ = 0;
-  timestep::Limits limits_;
+  std::size_t sinks_formed_ = 0;
+  timestep::Limits limits_;  // Beeman's global limits (eq. 55, 58, 59)
+
+  // Leapfrog: the current cycle, from cycle_start_ for cycle_length_ seconds, at tick now_.
+  bool in_cycle_ = false;
+  double cycle_start_ = 0, cycle_length_ = 0, tick_seconds_ = 0;
+  timestep::Tick now_ = 0;
+  double point_step_ = 0;  // the point masses' smallest step (s)
+  int point_bin_ = 0;      // and its bin: they are kicked at least that often
+  // Scratch, kept between steps.
+  std::vector<double> neighbour_steps_;
+  std::vector<char> flags_;
+  std::vector<std::uint32_t> listed_;
 };
 
 }  // namespace sphlab

@@ -243,13 +243,36 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   physics.finish();
 
   TableReader integrator = top.table("integrator");
-  integrator.choice("type", "beeman", {"beeman"});
-  p.integrator = BeemanIntegrator{};
+  const std::string type = integrator.choice("type", "beeman", {"beeman", "leapfrog"});
+  const bool block = integrator.boolean("block", false);
+  if (type == "leapfrog") {
+    p.integrator = LeapfrogIntegrator{block};
+  } else {
+    // Beeman's weights need a(t - dt) of the same particle at the previous step of the same
+    // length; on a block time-line particles step at different times, so it runs global only.
+    if (block) integrator.fail("block", "block time steps need type = \"leapfrog\" (Beeman runs global steps only)");
+    p.integrator = BeemanIntegrator{};
+  }
   p.timestep.courant = integrator.number("courant", 0.3, {0, 1, true, false});
   p.timestep.max_dt = integrator.number("max_dt", 0, Range::positive()) * u.time;
   p.timestep.velocity_limiter = integrator.boolean("velocity_limiter", true);
+  p.timestep.timestep_limiter = integrator.boolean("timestep_limiter", true);
   s.max_energy_error = integrator.number("max_energy_error", 0.1, Range::positive());
   integrator.finish();
+
+  TableReader sinks = top.table("sinks");
+  p.sinks.enabled = sinks.boolean("enabled", false);
+  if (p.sinks.enabled && !(p.gravity.enabled && p.hydro.enabled))
+    sinks.fail("enabled", "sinks need physics.gravity.enabled and physics.sph.enabled");
+  const auto sink_number = [&](std::string_view key) {
+    return p.sinks.enabled ? sinks.required_number(key, Range::positive())
+                           : sinks.number(key, 0, Range::positive());
+  };
+  p.sinks.density_threshold = sink_number("density_threshold");  // kg/m^3, SI like the EOS's
+  p.sinks.accretion_radius = sink_number("accretion_radius") * u.length;
+  p.sinks.angular_momentum_check = sinks.boolean("angular_momentum_check", true);
+  p.sinks.softening = sinks.number("softening", 0, Range::non_negative()) * u.length;
+  sinks.finish();
 
   add_circular_orbits(s.bodies, bodies_table, p.gravity.G);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/active_set.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
 
@@ -29,12 +30,14 @@ struct Change {
   double max = 0;
 };
 
-// Applies eq. (49) to every particle; returns how much h changed.
-inline Change adapt_smoothing_lengths(Particles& p, const Settings& s) {
+// Applies eq. (49) to every particle, or every active one; returns how much h changed.
+inline Change adapt_smoothing_lengths(Particles& p, const Settings& s,
+                                      const ActiveSet* active = nullptr) {
   double sum = 0, largest = 0;
-  const auto n = static_cast<std::ptrdiff_t>(p.size());
+  const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(static) reduction(+ : sum) reduction(max : largest) if (n > parallel_threshold)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::size_t i = particle_at(active, k);
     const double h = p.smoothing_length[i];
     const double updated = updated_smoothing_length(h, p.neighbour_count[i], s);
     const double change = std::abs(updated - h) / h;

@@ -10,8 +10,10 @@ namespace sphlab::timestep {
 struct Settings {
   double courant = 0.3;          // C_0, thesis §7.2.1 ("generally set to 0.3")
   bool velocity_limiter = true;  // eq. (59)
-  double max_dt = 0;             // s; 0: no cap
-  double fixed_dt = 0;           // s; > 0: every step takes exactly this (tests, convergence)
+  double max_dt = 0;             // s; 0: no cap (block steps: the longest bin's step)
+  double fixed_dt = 0;           // s; > 0: every global step takes exactly this (tests)
+  // Block steps: Saitoh & Makino's (2009) limiter, steps within 4x of the neighbours' (time_bins.hpp).
+  bool timestep_limiter = true;
 };
 
 // The three limits of thesis §7.2, each the minimum over all particles, each scaled by the

@@ -88,7 +88,8 @@ std::uint32_t* scan_range(const double* x, const double* y, const double* z, con
 }  // namespace
 
 void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
-                     std::span<const double> smoothing_length, NeighbourLists& out) {
+                     std::span<const double> smoothing_length, NeighbourLists& out,
+                     const ActiveSet* active) {
   const std::size_t n = positions.size();
   out.start_.assign(n, nullptr);
   out.count_.assign(n, 0);
@@ -126,6 +127,10 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
     for (std::ptrdiff_t l = 0; l < leaf_count; ++l) {
       const std::uint32_t a = leaves[l];
       const auto& leaf = nodes[a];
+      const auto is_active = [&](std::uint32_t i) { return !active || active->contains(i); };
+      bool any_active = false;
+      for (std::uint32_t i = leaf.begin; i < leaf.end && !any_active; ++i) any_active = is_active(i);
+      if (!any_active) continue;
       candidates.clear();
       std::size_t reach_count = 0;  // an upper bound on any particle's list in this leaf
       stack.assign(1, 0);
@@ -147,6 +152,7 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
       for (std::uint32_t i = leaf.begin; i < leaf.end; ++i) {
         offset[i] = used;
         pool_of[i] = static_cast<std::uint16_t>(thread);
+        if (!is_active(i)) continue;
         const Vec3 xi = positions[i];
         const double hi = h[i];
         std::uint32_t* const first = pool.data.get() + used;

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "sim/core/active_set.hpp"
 #include "sim/core/vec.hpp"
 #include "sim/tree/octree.hpp"
 
@@ -20,7 +21,7 @@ class NeighbourLists {
 
  private:
   friend void find_neighbours(const Octree&, std::span<const Vec3>, std::span<const double>,
-                              NeighbourLists&);
+                              NeighbourLists&, const ActiveSet*);
   // One per thread, kept between calls; grown without zero-filling (every entry read is
   // written first), since clearing ~10^8 indices each step would cost more than the search.
   struct Pool {
@@ -35,9 +36,11 @@ class NeighbourLists {
 };
 
 // Every pair with |r_ij| <= max(h_i, h_j) (thesis eq. 51: the symmetric support), found by
-// walking the octree once per leaf. Arrays in the tree's (Morton) order.
+// walking the octree once per leaf. Arrays in the tree's (Morton) order. With `active`, only the
+// active particles get lists (of active and inactive neighbours alike); the others' are empty.
 void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
-                     std::span<const double> smoothing_length, NeighbourLists& out);
+                     std::span<const double> smoothing_length, NeighbourLists& out,
+                     const ActiveSet* active = nullptr);
 
 // The O(N^2) reference the tree search is tested against.
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(

@@ -60,8 +60,10 @@ TEST(Accretion, MergesExactlyAtTheCentreOfMass) {
   point.mass = 3;
   point.accretion_radius = 2;
   std::vector<PointMass> points{point};
-  sinks::accrete(gas, points, 0.1, 1.0);
-  EXPECT_EQ(gas.size(), 0u);
+  std::vector<char> absorbed(gas.size(), 0);
+  const sinks::AccretionResult result = sinks::accrete(gas, points, 0.1, 1.0, nullptr, true, absorbed);
+  EXPECT_EQ(result.absorbed, 1u);
+  EXPECT_EQ(absorbed[0], 1);
   EXPECT_DOUBLE_EQ(points[0].mass, 4);
   EXPECT_NEAR((points[0].position - Vec3(0.25, 0, 0)).norm(), 0, 1e-15);
   EXPECT_NEAR((points[0].velocity - Vec3(0, 0.5, 0)).norm(), 0, 1e-15);

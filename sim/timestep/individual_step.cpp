@@ -1,0 +1,47 @@
+#include "sim/timestep/individual_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/core/parallel.hpp"
+
+namespace sphlab::timestep {
+
+double particle_step(const Particles& p, std::size_t i, const hydro::Viscosity& viscosity,
+                     bool hydro_on, double softening, const Settings& settings) {
+  double dt = std::numeric_limits<double>::infinity();
+  const double h = p.smoothing_length[i];
+  if (hydro_on) {
+    const double c = p.sound_speed[i];
+    const double signal = h * std::abs(p.velocity_divergence[i]) + c +
+                          1.2 * (viscosity.alpha * c + viscosity.beta * p.max_mu[i]);
+    if (signal > 0) dt = h / signal;
+  }
+  const double a = p.acceleration[i].norm();
+  const double length = softening > 0 ? std::min(h, softening) : h;
+  if (a > 0) dt = std::min(dt, std::sqrt(length / a));
+  const double v = p.velocity[i].norm();
+  if (settings.velocity_limiter && v > 0) dt = std::min(dt, h / v);
+  return settings.courant * dt;
+}
+
+void particle_steps(Particles& p, const ActiveSet& active, const hydro::Viscosity& viscosity,
+                    bool hydro_on, double softening, const Settings& settings) {
+  const auto indices = active.indices();
+  const auto count = static_cast<std::ptrdiff_t>(indices.size());
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const std::uint32_t i = indices[k];
+    p.time_step[i] = particle_step(p, i, viscosity, hydro_on, softening, settings);
+  }
+}
+
+double point_mass_step(const PointMass& point, double gas_softening, const Settings& settings) {
+  const double eps = std::max(gas_softening, point.softening);
+  const double a = point.acceleration.norm();
+  if (point.fixed || !(eps > 0) || !(a > 0)) return std::numeric_limits<double>::infinity();
+  return settings.courant * std::sqrt(eps / a);
+}
+
+}  // namespace sphlab::timestep
