@@ -4,6 +4,7 @@ add_executable(sphlab
   run_command.cpp
   bench_command.cpp
   bench_gravity.cpp
+  bench_timesteps.cpp
   progress_display.cpp
   frame_view.cpp
 )

@@ -7,6 +7,7 @@
 
 #include "render/bench.hpp"
 #include "sim/app/bench_gravity.hpp"
+#include "sim/app/bench_timesteps.hpp"
 
 namespace sphlab::app {
 
@@ -49,6 +50,7 @@ void add_bench_commands(CLI::App& app) {
   add_gravity_bench(*bench);
   add_neighbour_bench(*bench);
   add_momentum_bench(*bench);
+  add_timestep_bench(*bench);
 }
 
 }  // namespace sphlab::app

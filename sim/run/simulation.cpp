@@ -31,12 +31,19 @@ hydro::Viscosity Simulation::viscosity() const {
   return viscosity;
 }
 
-void Simulation::build_tree() {
-  const bool tree_gravity =
-      config_.gravity.enabled &&
-      !std::holds_alternative<gravity::DirectSettings>(config_.gravity.method);
-  if (hydro_on() || (tree_gravity && gas_.size() > 0))
+// The tree is rebuilt (the particles re-sorted along the Morton curve) when every particle's
+// forces are wanted; for an active subset only its boxes are refit to the drifted positions
+// (correct for the neighbour search and the tree walks, cells merely less tight), which saves
+// sorting and permuting every array at every sub-step.
+void Simulation::update_tree(bool everyone_active) {
+  const bool tree_gravity = config_.gravity.enabled &&
+                            !std::holds_alternative<gravity::DirectSettings>(config_.gravity.method);
+  if (!hydro_on() && !(tree_gravity && gas_.size() > 0)) return;
+  if (everyone_active || tree_.size() != gas_.size()) {
     gas_.permute(tree_.build(gas_.position, config_.leaf_size));
+  } else {
+    tree_.refit(gas_.position);
+  }
 }
 
 void Simulation::find_neighbours() {
@@ -53,14 +60,14 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
     // counts (a change of ~0.3% for one neighbour at N = 57); converged means the mean change
     // of h per sweep is below 0.1%.
     while (sweeps < max_relaxation_sweeps) {
-      build_tree();
+      update_tree(true);
       find_neighbours();
       hydro::compute_density(gas_, neighbours_);
       ++sweeps;
       if (smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing).mean < 1e-3) break;
     }
     if (internal_energy_from_eos) {
-      build_tree();
+      update_tree(true);
       find_neighbours();
       hydro::compute_density(gas_, neighbours_);
       for (std::size_t i = 0; i < gas_.size(); ++i)
@@ -68,7 +75,7 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
             eos::initial_internal_energy(config_.eos, gas_.density[i], gas_.internal_energy[i]);
     }
   }
-  build_tree();
+  update_tree(true);
   compute_forces(false);
   if (leapfrog())
     assign_steps();
@@ -164,19 +171,21 @@ double Simulation::smallest_step() const {
   return dt;
 }
 
-std::vector<std::size_t> Simulation::bin_counts() const {
+int Simulation::occupied_bins() const {
+  std::vector<char> occupied(timestep::max_depth + 1, 0);
+  for (const std::uint8_t bin : gas_.time_bin) occupied[bin] = 1;
+  return static_cast<int>(std::count(occupied.begin(), occupied.end(), 1));
+}
+
+std::vector<std::size_t> Simulation::step_histogram() const {
   std::vector<std::size_t> counts;
-  for (const std::uint8_t bin : gas_.time_bin) {
+  for (const double dt : gas_.time_step) {
+    const auto bin = static_cast<std::size_t>(
+        std::min(timestep::bin_for_step(dt, cycle_length_), timestep::max_depth));
     if (bin >= counts.size()) counts.resize(bin + 1, 0);
     ++counts[bin];
   }
   return counts;
-}
-
-int Simulation::occupied_bins() const {
-  const auto counts = bin_counts();
-  return static_cast<int>(
-      std::count_if(counts.begin(), counts.end(), [](std::size_t c) { return c > 0; }));
 }
 
 double Simulation::step(double dt_cap) {
@@ -190,7 +199,7 @@ double Simulation::step_beeman(double dt_cap) {
   const double dt = std::min(allowed_dt(), dt_cap);
   integrators::beeman_predict(gas_, points_, dt, dt_previous_);
   time_ += dt;
-  build_tree();
+  update_tree(true);
   active_.select_all(gas_.size());
   compute_forces(true);
   integrators::beeman_correct(gas_, points_, dt);
@@ -213,8 +222,13 @@ double Simulation::step_leapfrog(double dt_cap) {
   time_ = in_cycle_ ? cycle_start_ + static_cast<double>(now_) * tick_seconds_
                     : cycle_start_ + cycle_length_;
 
-  build_tree();
-  active_.select(gas_.size(), [&](std::size_t i) { return gas_.step_end[i] == now_; });
+  const bool everyone_active =
+      std::all_of(gas_.step_end.begin(), gas_.step_end.end(), [&](Tick end) { return end == now_; });
+  update_tree(everyone_active);
+  if (everyone_active)
+    active_.select_all(gas_.size());
+  else
+    active_.select(gas_.size(), [&](std::size_t i) { return gas_.step_end[i] == now_; });
   for (const std::uint32_t i : active_.indices()) {
     gas_.previous_acceleration[i] = gas_.acceleration[i];
     gas_.previous_internal_energy_rate[i] = gas_.internal_energy_rate[i];

@@ -72,11 +72,15 @@ class Simulation {
   long steps() const { return steps_; }
   // Gas particles whose forces the last step evaluated.
   std::size_t last_active() const { return last_active_; }
-  // Particles per time bin now (index: bin; block steps), the point masses not counted.
-  std::vector<std::size_t> bin_counts() const;
+  // Time bins holding gas particles now (1 with global steps).
   int occupied_bins() const;
-  // The length of the current block cycle (s): bin k steps cycle_length() / 2^k.
+  // Particles per bin of their own allowed step (thesis Figure 14): index k counts those whose
+  // time_step is at least cycle_length() / 2^k and below twice that (bin 0: all longer steps).
+  std::vector<std::size_t> step_histogram() const;
+  // The length of the current block cycle (s): bin k steps cycle_length() / 2^k; and the tick
+  // of the cycle the particles stand at (Particles::step_begin and step_end count these).
   double cycle_length() const { return cycle_length_; }
+  timestep::Tick current_tick() const { return now_; }
   const Particles& gas() const { return gas_; }
   Particles& gas() { return gas_; }
   const std::vector<PointMass>& points() const { return points_; }
@@ -101,7 +105,7 @@ class Simulation {
   void assign_steps();
   void assign_bins();
 
-  void build_tree();
+  void update_tree(bool everyone_active);
   void find_neighbours();
   void refresh_inactive_neighbours();
   void compute_forces(bool adapt_smoothing);

@@ -6,6 +6,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_neighbours.cpp
     test_smoothing.cpp
     test_accretion.cpp
+    test_time_bins.cpp
     test_gravity.cpp
     test_scene.cpp
   LIBS sphlab_sim GSL::gsl)

@@ -1,0 +1,167 @@
+// Block time steps (thesis §7.2.4): power-of-two bins, bins moving up only when synchronised,
+// and Saitoh & Makino's (2009) limiter, which wakes a particle whose neighbour's step drops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sim/run/simulation.hpp"
+#include "sim/timestep/time_bins.hpp"
+
+namespace sphlab::timestep {
+namespace {
+
+TEST(TimeBins, BinIsTheLargestPowerOfTwoDivisionNotAboveTheStep) {
+  EXPECT_EQ(bin_for_step(1.0, 1.0), 0);
+  EXPECT_EQ(bin_for_step(5.0, 1.0), 0);  // longer than the cycle: the longest bin
+  EXPECT_EQ(bin_for_step(0.3, 1.0), 2);  // the thesis's example: 0.3 s of 1 s goes to 1/4 s
+  EXPECT_EQ(bin_for_step(0.25, 1.0), 2);
+  EXPECT_EQ(bin_for_step(std::nextafter(0.25, 0.0), 1.0), 3);
+  EXPECT_EQ(bin_for_step(1e-15, 1.0), max_depth + 1);  // below the finest bin: collapsed
+  std::mt19937_64 random(1);
+  std::uniform_real_distribution<double> exponent(-30, 2);
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double cycle = std::exp2(exponent(random)) * 3.7;
+    const double dt = std::exp2(exponent(random)) * cycle;
+    const int bin = bin_for_step(dt, cycle);
+    if (dt >= cycle) {
+      EXPECT_EQ(bin, 0);
+      continue;
+    }
+    // Exact comparisons: the bin's step is a power-of-two division of the cycle.
+    EXPECT_LE(std::ldexp(cycle, -bin), dt) << dt << " " << cycle;
+    EXPECT_GT(std::ldexp(cycle, -(bin - 1)), dt) << dt << " " << cycle;
+  }
+}
+
+TEST(TimeBins, BinsMoveUpOnlyOnTheirBoundaries) {
+  // At the start of the cycle every bin is aligned.
+  EXPECT_EQ(aligned_bin(0, 0), 0);
+  // Half-way through the cycle a particle may step at most half the cycle.
+  EXPECT_EQ(aligned_bin(0, bin_ticks(1)), 1);
+  // Three eighths in, the step must end on the grid of bin 3 first.
+  EXPECT_EQ(aligned_bin(1, 3 * bin_ticks(3)), 3);
+  // Moving down is always allowed.
+  EXPECT_EQ(aligned_bin(7, 3 * bin_ticks(3)), 7);
+}
+
+// A cubic lattice of gas at rest, hydro only, one hot particle P in the middle whose sound speed
+// (and so its step) is twice its neighbours', so that it sits one bin below them.
+struct Lattice {
+  Particles gas;
+  std::size_t hot = 0;  // index of P (also its id)
+};
+
+Lattice hot_spot_lattice() {
+  constexpr int side = 8;
+  Lattice lattice;
+  lattice.gas.resize(side * side * side);
+  std::size_t k = 0;
+  for (int x = 0; x < side; ++x)
+    for (int y = 0; y < side; ++y)
+      for (int z = 0; z < side; ++z, ++k) {
+        lattice.gas.position[k] = Vec3(x, y, z);
+        lattice.gas.mass[k] = 1;
+        lattice.gas.smoothing_length[k] = 2.4;
+        lattice.gas.internal_energy[k] = 1;
+        lattice.gas.id[k] = static_cast<std::uint32_t>(k);
+        if (x == side / 2 && y == side / 2 && z == side / 2) lattice.hot = k;
+      }
+  lattice.gas.internal_energy[lattice.hot] = 4;  // c twice its neighbours'
+  return lattice;
+}
+
+PhysicsConfig block_hydro(bool limiter) {
+  PhysicsConfig physics;
+  physics.gravity.enabled = false;
+  physics.eos = eos::IdealGas{5.0 / 3.0};
+  physics.integrator = LeapfrogIntegrator{true};
+  physics.timestep.max_dt = 100;  // far above every step: the bins follow the particles
+  physics.timestep.timestep_limiter = limiter;
+  return physics;
+}
+
+std::size_t index_of(const Particles& p, std::uint32_t id) {
+  return static_cast<std::size_t>(std::find(p.id.begin(), p.id.end(), id) - p.id.begin());
+}
+
+struct WakeOutcome {
+  double old_step = 0, new_step = 0;  // P's own step (s) before and after it dropped
+  Tick new_step_end = 0;              // P's step end after the drop
+  std::vector<Tick> neighbour_ends;   // P's neighbours' step ends at that moment
+};
+
+// Gives P a 10^4 times larger internal energy right after initialisation: at the end of its first
+// step its sound speed is 100 times larger and its step drops ~100-fold, while its neighbours,
+// one bin up, are half-way through their steps.
+WakeOutcome shrink_hot_spot(bool limiter) {
+  Lattice lattice = hot_spot_lattice();
+  Simulation sim(block_hydro(limiter), lattice.gas, {});
+  sim.initialise();
+  const auto hot_id = static_cast<std::uint32_t>(lattice.hot);
+  WakeOutcome outcome;
+  const std::size_t start = index_of(sim.gas(), hot_id);
+  outcome.old_step = sim.gas().time_step[start];
+  sim.gas().internal_energy[start] *= 1e4;
+  for (int step = 0; step < 20 && outcome.new_step == 0; ++step) {
+    sim.step(std::numeric_limits<double>::infinity());
+    const Particles& p = sim.gas();
+    const std::size_t hot = index_of(p, hot_id);
+    if (p.step_begin[hot] == 0) continue;  // P's first step is not over yet
+    outcome.new_step = p.time_step[hot];
+    outcome.new_step_end = p.step_end[hot];
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const double h = std::max(p.smoothing_length[j], p.smoothing_length[hot]);
+      if (j != hot && (p.position[j] - p.position[hot]).norm() <= h)
+        outcome.neighbour_ends.push_back(p.step_end[j]);
+    }
+  }
+  return outcome;
+}
+
+TEST(TimeBins, NeighbourOfAShrinkingStepIsWokenWithinOneSmallStep) {
+  const WakeOutcome woken = shrink_hot_spot(true);
+  ASSERT_GT(woken.new_step, 0) << "P's first step never ended";
+  // c rose 100-fold; the CFL step (eq. 56) drops by nearly as much (its h |div v| term grows
+  // as P starts to expand): at least 50-fold.
+  EXPECT_GT(woken.old_step / woken.new_step, 50);
+  ASSERT_FALSE(woken.neighbour_ends.empty());
+  // Every neighbour's step now ends no later than P's next one: woken at once, not at its
+  // scheduled end twice P's old step after the start.
+  for (const Tick end : woken.neighbour_ends) EXPECT_LE(end, woken.new_step_end);
+
+  // Without the limiter they sleep on to the end of their long steps.
+  const WakeOutcome asleep = shrink_hot_spot(false);
+  ASSERT_FALSE(asleep.neighbour_ends.empty());
+  for (const Tick end : asleep.neighbour_ends) EXPECT_GT(end, asleep.new_step_end);
+}
+
+TEST(TimeBins, ActiveStepsStayWithinFourTimesTheirNeighbours) {
+  Lattice lattice = hot_spot_lattice();
+  lattice.gas.internal_energy[lattice.hot] = 1e4;  // a 100 times shorter step from the start
+  Simulation sim(block_hydro(true), lattice.gas, {});
+  sim.initialise();
+  int checked = 0;
+  for (int step = 0; step < 30; ++step) {
+    sim.step(std::numeric_limits<double>::infinity());
+    const Particles& p = sim.gas();
+    const Tick now = sim.current_tick();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.step_begin[i] != now || sim.synchronised()) continue;  // i has just taken a new step
+      const Tick step_i = p.step_end[i] - p.step_begin[i];
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        const double h = std::max(p.smoothing_length[i], p.smoothing_length[j]);
+        if (i == j || (p.position[j] - p.position[i]).norm() > h) continue;
+        // Saitoh & Makino: i's new step is at most 4 times each neighbour's, and each neighbour
+        // becomes active within 4 of i's steps (woken if its own step would run longer).
+        EXPECT_LE(step_i, 4 * (p.step_end[j] - p.step_begin[j])) << "step " << step;
+        EXPECT_LE(p.step_end[j] - now, 4 * step_i) << "step " << step;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+}  // namespace
+}  // namespace sphlab::timestep
