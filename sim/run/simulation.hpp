@@ -50,7 +50,7 @@ class Simulation {
   // evaluates the first forces and time steps. With `internal_energy_from_eos`, each particle's u
   // starts at the EOS's cold/compression energy for its SPH density. Returns the relaxation
   // sweeps used.
-  int initialise(bool internal_energy_from_eos = false, int max_relaxation_sweeps = 60);
+  int initialise(bool internal_energy_from_eos = false, int max_relaxation_sweeps = 30);
 
   // Advances to the next time at which some particles' steps end; returns how far. With global
   // steps that is one step of min(allowed_dt(), dt_cap). With block steps it is one sub-step of

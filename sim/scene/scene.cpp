@@ -38,13 +38,26 @@ Units read_units(TableReader units) {
 eos::EquationOfState read_eos(TableReader eos_table, const std::vector<BodySpec>& bodies,
                               double G) {
   const std::string type =
-      eos_table.choice("type", "polytrope", {"polytrope", "isothermal", "ideal_gas", "wada_kokubo"});
+      eos_table.choice("type", "polytrope", {"polytrope", "isothermal", "barotropic", "ideal_gas", "wada_kokubo"});
   eos::EquationOfState law;
   if (type == "polytrope") {
     const double n = eos_table.number("n", 1.0, Range::positive());
     double K = 0;
+    if (eos_table.has("K") && eos_table.has("temperature"))
+      eos_table.fail("temperature", "expected either K or temperature, not both");
     if (eos_table.has("K")) {
       K = eos_table.number("K", 0, Range::positive());
+    } else if (eos_table.has("temperature")) {
+      // K from a gas temperature at the first gas body's mean density: there P = rho k_B T /
+      // (mu m_H), the isothermal pressure (thesis eq. 36), so K = c_s^2 rho^(-1/n).
+      const double temperature = eos_table.number("temperature", 0, Range::positive());
+      const double mu = eos_table.number("mean_molecular_weight", 2.33, Range::positive());
+      const auto gas = std::find_if(bodies.begin(), bodies.end(),
+                                    [](const BodySpec& b) { return b.kind == BodySpec::Kind::gas; });
+      if (gas == bodies.end()) eos_table.fail("temperature", "no gas body to take the density from");
+      const double rho = gas->mass / (4.0 / 3.0 * constants::pi * std::pow(gas->radius, 3));
+      const double c2 = constants::k_B * temperature / (mu * constants::m_H);
+      K = c2 * std::pow(rho, -1.0 / n);
     } else {
       // K from the first gas body: the isolated polytrope of its mass has its radius.
       const auto gas = std::find_if(bodies.begin(), bodies.end(),
@@ -54,13 +67,21 @@ eos::EquationOfState read_eos(TableReader eos_table, const std::vector<BodySpec>
       K = analytic::polytrope_from_radius(n, gas->mass, gas->radius, G).K;
     }
     law = eos::Polytrope{K, n};
-  } else if (type == "isothermal") {
+  } else if (type == "isothermal" || type == "barotropic") {
+    double sound_speed = 0;
     if (eos_table.has("sound_speed")) {
-      law = eos::Isothermal{eos_table.number("sound_speed", 0, Range::positive())};
+      sound_speed = eos_table.number("sound_speed", 0, Range::positive());
     } else {
       const double temperature = eos_table.required_number("temperature", Range::positive());
       const double mu = eos_table.number("mean_molecular_weight", 2.33, Range::positive());
-      law = eos::Isothermal::from_temperature(temperature, mu);
+      sound_speed = eos::Isothermal::from_temperature(temperature, mu).sound_speed;
+    }
+    if (type == "isothermal") {
+      law = eos::Isothermal{sound_speed};
+    } else {
+      const double critical = eos_table.required_number("critical_density", Range::positive());
+      const double gamma = eos_table.number("gamma", 5.0 / 3.0, {1, 10, true, false});
+      law = eos::Barotropic{sound_speed, critical, gamma};
     }
   } else if (type == "ideal_gas") {
     law = eos::IdealGas{eos_table.number("gamma", 5.0 / 3.0, {1, 10, true, false})};
@@ -97,6 +118,8 @@ BodySpec read_body(TableReader body, const std::string& name, const Units& u) {
         body.number("relax_max_dynamical_times", b.relax_settings.max_dynamical_times, Range::positive());
     b.relax_settings.kinetic_ratio =
         body.number("relax_kinetic_ratio", b.relax_settings.kinetic_ratio, Range::positive());
+    b.turbulence = body.number("turbulence", 0, Range::non_negative());
+    b.rotation = body.number("rotation", 0, {0, 0.5, false, true});
   } else {
     b.fixed = body.boolean("fixed", false);
     b.absorbs = body.boolean("absorbs", true);
@@ -276,6 +299,31 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
 
   add_circular_orbits(s.bodies, bodies_table, p.gravity.G);
 
+  if (top.has("collision")) {
+    TableReader collision = top.table("collision");
+    CollisionSpec c;
+    c.target = collision.text("target", "");
+    c.impactor = collision.text("impactor", "");
+    auto body_named = [&](const std::string& name, std::string_view key) -> const BodySpec& {
+      const auto found = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
+        return b.name == name && b.kind == BodySpec::Kind::gas;
+      });
+      if (found == s.bodies.end())
+        collision.fail(key, fmt::format("expected the name of a gas body, got \"{}\"", name));
+      return *found;
+    };
+    const BodySpec& target = body_named(c.target, "target");
+    const BodySpec& impactor = body_named(c.impactor, "impactor");
+    if (c.target == c.impactor) collision.fail("impactor", "expected a body other than the target");
+    c.speed = collision.required_number("speed", Range::positive()) * u.velocity;
+    c.angle = collision.number("angle", 45, {0, 90, false, true}) * constants::pi / 180;
+    c.start_separation = collision.number("start_separation", 3, {1, 1000, true, false}) *
+                         (target.radius + impactor.radius);
+    collision.finish();
+    s.collision = c;
+  }
+  s.cache_relaxed_bodies = top.boolean("cache_relaxed_bodies", true);
+
   TableReader camera = top.table("camera");
   s.camera.target = camera.vector3("target", Vec3::Zero()) * u.length;
   s.camera.up = camera.vector3("up", Vec3::UnitY());
@@ -293,11 +341,51 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   if ((s.camera.position - s.camera.target).norm() <= 0) camera.fail("position", "equals the target");
   if (s.camera.up.norm() <= 0 || s.camera.up.cross(s.camera.position - s.camera.target).norm() <= 0)
     camera.fail("up", "expected a direction not along the line of sight");
+  s.camera.mode = camera.choice("mode", "fixed", {"fixed", "orbit", "follow"});
+  s.camera.orbit_period = camera.number("orbit_period", 0, Range::positive()) * u.time;
+  if (s.camera.mode == "orbit" && s.camera.orbit_period <= 0)
+    camera.fail("orbit_period", "missing; expected a number > 0 for mode = \"orbit\"");
+  const auto body_exists = [&](const std::string& name) {
+    return std::any_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) { return b.name == name; });
+  };
+  s.camera.follow = camera.text("follow", "");
+  if (s.camera.mode == "follow" && !body_exists(s.camera.follow))
+    camera.fail("follow", fmt::format("expected the name of a body, got \"{}\"", s.camera.follow));
+  s.camera.follow_smoothing = camera.number("follow_smoothing", 0, Range::non_negative()) * u.time;
+  s.camera.zoom_times = camera.numbers("zoom_times", Range::non_negative());
+  s.camera.zoom_distances = camera.numbers("zoom_distances", Range::positive());
+  if (s.camera.zoom_times.size() != s.camera.zoom_distances.size())
+    camera.fail("zoom_distances", "expected as many values as zoom_times");
+  for (std::size_t k = 1; k < s.camera.zoom_times.size(); ++k)
+    if (s.camera.zoom_times[k] <= s.camera.zoom_times[k - 1])
+      camera.fail("zoom_times", "expected increasing times");
+  for (auto& t : s.camera.zoom_times) t *= u.time;
+  for (auto& d : s.camera.zoom_distances) d *= u.length;
   camera.finish();
 
   TableReader render = top.table("render");
-  s.render.colour_map = render.choice("colour_map", "hot", {"hot", "viridis"});
-  s.render.sprite_scale = render.number("sprite_scale", 1.0, Range::positive());
+  RenderSpec& r = s.render;
+  r.mode = render.choice("mode", "sprites", {"sprites", "column_density"});
+  r.colour_by = render.choice("colour_by", "density", {"density", "internal_energy", "speed", "body"});
+  r.colour_map = render.choice("colour_map", "hot", {"hot", "viridis", "inferno"});
+  if (render.has("colour_min")) r.colour_min = render.number("colour_min", 0, Range::positive());
+  if (render.has("colour_max")) r.colour_max = render.number("colour_max", 0, Range::positive());
+  if (r.colour_min && r.colour_max && *r.colour_min >= *r.colour_max)
+    render.fail("colour_max", "expected colour_max > colour_min");
+  r.sprite_scale = render.number("sprite_scale", 1.0, Range::positive());
+  r.exposure = render.number("exposure", 3.0, Range::positive());
+  r.time_label = render.boolean("time_label", true);
+  r.scale_bar = render.boolean("scale_bar", true);
+  r.colour_bar = render.boolean("colour_bar", true);
+  r.title = render.text("title", s.title);
+  r.trail_frames = static_cast<int>(render.integer("trail_frames", 0, 0, 1000));
+  r.preset = render.choice("preset", "", {"", "720p", "1080p"});
+  r.roche_planet = render.text("roche_planet", "");
+  r.roche_moon = render.text("roche_moon", "");
+  if (!r.roche_planet.empty() && !body_exists(r.roche_planet))
+    render.fail("roche_planet", fmt::format("expected the name of a body, got \"{}\"", r.roche_planet));
+  if (!r.roche_moon.empty() && !body_exists(r.roche_moon))
+    render.fail("roche_moon", fmt::format("expected the name of a body, got \"{}\"", r.roche_moon));
   render.finish();
 
   top.finish();

@@ -8,6 +8,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_accretion.cpp
     test_time_bins.cpp
     test_gravity.cpp
+    test_initial_conditions.cpp
     test_scene.cpp
   LIBS sphlab_sim GSL::gsl)
 target_compile_definitions(test_sim_unit PRIVATE
