@@ -7,6 +7,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_smoothing.cpp
     test_accretion.cpp
     test_time_bins.cpp
+    test_leapfrog.cpp
     test_gravity.cpp
     test_initial_conditions.cpp
     test_scene.cpp

@@ -6,37 +6,13 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/run/simulation.hpp"
+#include "kepler_pair.hpp"
 
 namespace sphlab {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
-// Unit masses, G = 1, semi-major axis 1, eccentricity 0.5, started at apocentre.
 Simulation kepler(double steps_per_orbit) {
-  PhysicsConfig physics;
-  physics.hydro.enabled = false;
-  physics.gravity.G = 1.0;
-  physics.gravity.softening = 0.0;
-  physics.gravity.method = gravity::DirectSettings{};
-  const double total_mass = 2, a = 1, e = 0.5;
-  const double period = 2 * pi * std::sqrt(a * a * a / total_mass);
-  physics.timestep.fixed_dt = period / steps_per_orbit;
-  Particles p;
-  p.resize(2);
-  const double apo = a * (1 + e);
-  const double speed = std::sqrt(total_mass * (1 - e) / (a * (1 + e)));  // relative, vis-viva
-  p.position[0] = Vec3(-apo / 2, 0, 0);
-  p.position[1] = Vec3(apo / 2, 0, 0);
-  p.velocity[0] = Vec3(0, -speed / 2, 0);
-  p.velocity[1] = Vec3(0, speed / 2, 0);
-  p.mass = {1, 1};
-  p.smoothing_length = {1, 1};
-  p.id = {0, 1};
-  Simulation sim(physics, p, {});
-  sim.initialise();
-  return sim;
+  return testing::kepler_pair(BeemanIntegrator{}, steps_per_orbit);
 }
 
 // The largest relative energy error within each orbit.

@@ -163,5 +163,59 @@ TEST(TimeBins, ActiveStepsStayWithinFourTimesTheirNeighbours) {
   EXPECT_GT(checked, 1000);
 }
 
+
+// A piston of gas at speed 1 driven into cold gas at rest (sound speed ~0.01): a shock runs into
+// a medium whose own steps are 30 times longer than the piston's (Saitoh & Makino's test case).
+// Returns, at the end of one cycle of max_dt, the mean |v - v_global| of the particles over the
+// piston speed, against global leapfrog started from the same state.
+double shock_deviation_from_global(bool limiter) {
+  constexpr int length = 36, side = 6, piston_length = 8;
+  Particles gas;
+  gas.resize(length * side * side);
+  std::size_t k = 0;
+  for (int x = 0; x < length; ++x)
+    for (int y = 0; y < side; ++y)
+      for (int z = 0; z < side; ++z, ++k) {
+        gas.position[k] = Vec3(x - piston_length, y, z);
+        gas.velocity[k] = Vec3(x < piston_length ? 1.0 : 0.0, 0, 0);
+        gas.mass[k] = 1;
+        gas.smoothing_length[k] = 1.2;
+        gas.internal_energy[k] = 1e-4;
+        gas.id[k] = static_cast<std::uint32_t>(k);
+      }
+  PhysicsConfig block = block_hydro(limiter);
+  block.timestep.max_dt = 8;
+  PhysicsConfig global = block;
+  global.integrator = LeapfrogIntegrator{false};
+  Simulation reference(global, gas, {});
+  Simulation sim(block, gas, {});
+  reference.initialise();
+  sim.initialise();
+  constexpr double end = 8;
+  do sim.step(end - sim.time());
+  while (!sim.synchronised());
+  while (reference.time() < end * (1 - 1e-12)) reference.step(end - reference.time());
+  EXPECT_NEAR(sim.time(), end, 1e-12);
+  const Particles& a = reference.gas();
+  const Particles& b = sim.gas();
+  std::vector<std::size_t> by_id(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) by_id[b.id[i]] = i;
+  double deviation = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    deviation += (a.velocity[i] - b.velocity[by_id[a.id[i]]]).norm();
+  return deviation / static_cast<double>(a.size());
+}
+
+TEST(TimeBins, ShockIntoColdGasIsResolvedOnlyWithTheLimiter) {
+  const double with_limiter = shock_deviation_from_global(true);
+  const double without = shock_deviation_from_global(false);
+  // Measured: 0.012 with the limiter (block steps' own O(dt) departure from the global run) and
+  // 0.12 without, where the cold gas ahead of the piston sleeps through the shock's arrival
+  // and the piston runs into it unopposed for most of an 8 s step. The bounds sit between.
+  EXPECT_LT(with_limiter, 0.03) << "without the limiter: " << without;
+  EXPECT_GT(without, 0.06) << "with the limiter: " << with_limiter;
+  EXPECT_GT(without, 4 * with_limiter);
+}
+
 }  // namespace
 }  // namespace sphlab::timestep
