@@ -9,5 +9,6 @@ add_executable(sphlab
   frame_view.cpp
 )
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render CLI11::CLI11 fmt::fmt)
-target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
+                                   SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

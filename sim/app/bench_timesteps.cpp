@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -24,10 +25,11 @@ using Clock = std::chrono::steady_clock;
 struct TimestepBenchOptions {
   std::filesystem::path scene;
   std::vector<std::string> overrides;
-  double end = -1;  // scene time units after the start; < 0: see --end
-  int steps = 200;
-  std::filesystem::path histogram = "output/bench_timesteps/time_bins.csv";
+  double end = -1;  // scene time units after the start; < 0: what the reference reaches in `steps`
+  int steps = 700;
+  std::filesystem::path out;  // default output/bench_timesteps/<scene>/
   bool json = false;
+  bool chart = true;
 };
 
 struct Configuration {
@@ -43,29 +45,25 @@ struct Measurement {
   double wall_seconds = 0;
   double energy_error = 0;    // (E - E_0) / (|E_kin| + |E_int| + |E_pot|)_0, accretion counted
   double momentum_error = 0;  // |p - p0| / (sum m |v|)_0
-  double end_time = 0;        // s
+  double angular_momentum_error = 0;  // |L - L0| / |L0|
+  double end_time = 0;                // s
   bool stable = true;
 };
 
-// The particles per bin of their own step, at every synchronisation point of block runs.
-class HistogramCsv {
+// A plain CSV file written as the bench goes (a partial bench keeps what it measured).
+class CsvFile {
  public:
-  explicit HistogramCsv(const std::filesystem::path& path) : path_(path) {
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  CsvFile(const std::filesystem::path& path, const char* header) : path_(path) {
     file_ = std::fopen(path.c_str(), "w");
     if (!file_) throw std::runtime_error("cannot write " + path.string());
-    std::fputs("courant,max_dt,time,bin,bin_dt,particles\n", file_);
+    std::fputs(header, file_);
   }
-  ~HistogramCsv() { std::fclose(file_); }
-  HistogramCsv(const HistogramCsv&) = delete;
-  HistogramCsv& operator=(const HistogramCsv&) = delete;
-
-  void write(const Configuration& c, const Simulation& sim) {
-    const auto counts = sim.step_histogram();
-    for (std::size_t bin = 0; bin < counts.size(); ++bin)
-      if (counts[bin] > 0)
-        std::fprintf(file_, "%.3g,%.6e,%.6e,%zu,%.6e,%zu\n", c.courant, c.max_dt, sim.time(), bin,
-                     std::ldexp(sim.cycle_length(), -static_cast<int>(bin)), counts[bin]);
+  ~CsvFile() { std::fclose(file_); }
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+  void line(const std::string& text) {
+    std::fputs(text.c_str(), file_);
+    std::fflush(file_);
   }
   const std::filesystem::path& path() const { return path_; }
 
@@ -73,6 +71,24 @@ class HistogramCsv {
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
 };
+
+// Thesis Figure 14: how many particles have each safe step size (their own, eq. 56, 58, 59, before
+// any binning), in octaves of seconds [2^k, 2^(k+1)), at each synchronisation.
+void write_step_histogram(CsvFile& csv, const Simulation& sim) {
+  std::vector<std::pair<int, std::size_t>> counts;  // (octave, particles), few entries
+  for (const double dt : sim.gas().time_step) {
+    int octave = 0;
+    std::frexp(dt, &octave);
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == octave; });
+    if (it == counts.end())
+      counts.emplace_back(octave, 1);
+    else
+      ++it->second;
+  }
+  std::sort(counts.begin(), counts.end());
+  for (const auto& [octave, particles] : counts)
+    csv.line(fmt::format("{:.6e},{:.6e},{}\n", sim.time(), std::ldexp(1.0, octave - 1), particles));
+}
 
 double momentum_scale(const Simulation& sim) {
   double scale = 0;
@@ -84,9 +100,9 @@ double momentum_scale(const Simulation& sim) {
 }
 
 // Runs one configuration from the shared initial state to `end` (s), or for `step_budget` steps
-// if `end` is not given.
+// if `end` is not given. Only synchronised states are compared (block runs end on a cycle).
 Measurement measure(const InitialState& initial, double start_time, const Configuration& c,
-                    std::optional<double> end, long step_budget, HistogramCsv* histogram) {
+                    std::optional<double> end, long step_budget, CsvFile* histogram) {
   PhysicsConfig physics = initial.physics;
   if (c.beeman)
     physics.integrator = BeemanIntegrator{};
@@ -98,21 +114,24 @@ Measurement measure(const InitialState& initial, double start_time, const Config
   sim.set_time(start_time);
   sim.initialise(true);
   const Diagnostics first = sim.diagnostics();
-  const double energy_scale = std::max(std::abs(first.kinetic_energy) + std::abs(first.internal_energy) +
+  const double energy_scale = std::max(std::abs(first.kinetic_energy) +
+                                           std::abs(first.internal_energy) +
                                            std::abs(first.potential_energy),
                                        1e-300);
   const double p_scale = momentum_scale(sim);
   const double first_step = sim.smallest_step();
+  if (histogram) write_step_histogram(*histogram, sim);
 
   Measurement m;
   const auto start = Clock::now();
   const double stop = end.value_or(std::numeric_limits<double>::infinity());
   while (sim.time() < stop * (1 - 1e-12) && (end || sim.steps() < step_budget)) {
-    const double cap = sim.synchronised() ? stop - sim.time() : std::numeric_limits<double>::infinity();
+    const double cap =
+        sim.synchronised() ? stop - sim.time() : std::numeric_limits<double>::infinity();
     sim.step(cap);
     m.force_evaluations += static_cast<double>(sim.last_active());
     if (!sim.synchronised()) continue;
-    if (histogram) histogram->write(c, sim);
+    if (histogram) write_step_histogram(*histogram, sim);
     const double smallest = sim.smallest_step();
     if (!std::isfinite(sim.diagnostics().conserved_energy()) || !(smallest > 1e-6 * first_step)) {
       m.stable = false;  // the runner's checks: not finite, or the time step collapsed
@@ -125,11 +144,25 @@ Measurement measure(const InitialState& initial, double start_time, const Config
   m.end_time = sim.time();
   m.energy_error = (last.conserved_energy() - first.conserved_energy()) / energy_scale;
   m.momentum_error = (last.momentum - first.momentum).norm() / p_scale;
+  m.angular_momentum_error = (last.angular_momentum - first.angular_momentum).norm() /
+                             std::max(first.angular_momentum.norm(), 1e-300);
   return m;
 }
 
 std::string json_number(double value) {
   return std::isfinite(value) ? fmt::format("{:.6g}", value) : "null";
+}
+
+// The charts (sim/timestep/make_charts.py, matplotlib): a missing Python or matplotlib costs only
+// the pictures, which the CSVs can give later.
+void draw_charts(const std::filesystem::path& folder, bool quiet) {
+  const std::filesystem::path script =
+      std::filesystem::path(SPHLAB_SOURCE_DIR) / "sim" / "timestep" / "make_charts.py";
+  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'{}", script.string(),
+                                          folder.string(), quiet ? " >/dev/null 2>&1" : " 1>&2");
+  if (std::system(command.c_str()) != 0)
+    fmt::print(stderr, "sphlab: no charts (needs /usr/bin/python3 with matplotlib): run {}\n",
+               command);
 }
 
 void run_timestep_bench(const TimestepBenchOptions& o) {
@@ -139,17 +172,18 @@ void run_timestep_bench(const TimestepBenchOptions& o) {
   } catch (const SceneError& error) {
     throw CLI::ValidationError("--scene", error.what());
   }
-  const auto log = [&](const std::string& line) {
-    if (!o.json) fmt::print(stderr, "  {}\n", line);
-  };
+  const std::string name = scene.file.stem().string();
+  const std::filesystem::path folder =
+      o.out.empty() ? std::filesystem::path("output") / "bench_timesteps" / name : o.out;
+  std::filesystem::create_directories(folder);
+  const auto log = [&](const std::string& line) { fmt::print(stderr, "  {}\n", line); };
   const InitialState initial = build_initial_state(scene, log);
   const double courant = scene.physics.timestep.courant;
   const std::size_t n = initial.gas.size();
 
-  // The reference, global leapfrog at the scene's Courant number, also fixes the end time.
   std::optional<double> end;
   if (o.end >= 0) end = scene.start_time + o.end * scene.units.time;
-  double first_step = 0;
+  double first_step = 0;  // the global leapfrog step at the start
   {
     PhysicsConfig physics = initial.physics;
     physics.integrator = LeapfrogIntegrator{false};
@@ -158,7 +192,11 @@ void run_timestep_bench(const TimestepBenchOptions& o) {
     first_step = probe.smallest_step();
   }
 
-  HistogramCsv histogram(o.histogram);
+  CsvFile table(folder / "timesteps.csv",
+                "scene,particles,threads,integrator,block,max_dt,courant,end_time,steps,"
+                "force_evaluations,wall_seconds,energy_error,momentum_error,"
+                "angular_momentum_error,saving_vs_global,energy_error_vs_global,stable\n");
+  CsvFile histogram(folder / "time_bins.csv", "time,step_from,particles\n");
   std::vector<std::pair<Configuration, Measurement>> rows;
   auto report = [&](const Configuration& c, const Measurement& m) {
     rows.emplace_back(c, m);
@@ -170,45 +208,63 @@ void run_timestep_bench(const TimestepBenchOptions& o) {
     const double saving = compare ? global->force_evaluations / m.force_evaluations : NAN;
     const double energy_ratio =
         compare ? std::abs(m.energy_error) / std::abs(global->energy_error) : NAN;
+    const char* integrator = c.beeman ? "beeman" : "leapfrog";
+    const std::string max_dt = c.max_dt > 0 ? json_number(c.max_dt) : "null";
+    table.line(fmt::format("{},{},{},{},{},{},{},{:.6g},{},{:.0f},{:.4g},{:.6g},{:.6g},{:.6g},{},{},{}\n",
+                           name, n, omp_get_max_threads(), integrator, c.block,
+                           c.max_dt > 0 ? max_dt : "", c.courant, m.end_time, m.steps,
+                           m.force_evaluations, m.wall_seconds, m.energy_error, m.momentum_error,
+                           m.angular_momentum_error, compare ? json_number(saving) : "",
+                           compare ? json_number(energy_ratio) : "", m.stable));
     if (o.json)
       fmt::print("{{\"bench\": \"timesteps\", \"scene\": \"{}\", \"n\": {}, \"threads\": {}, "
                  "\"integrator\": \"{}\", \"block\": {}, \"max_dt\": {}, \"courant\": {}, "
                  "\"end_time\": {:.6g}, \"steps\": {}, \"force_evaluations\": {:.0f}, "
                  "\"wall_seconds\": {:.4g}, \"energy_error\": {:.6g}, \"momentum_error\": {:.6g}, "
-                 "\"saving_vs_global\": {}, \"energy_error_vs_global\": {}, \"stable\": {}}}\n",
-                 scene.file.stem().string(), n, omp_get_max_threads(),
-                 c.beeman ? "beeman" : "leapfrog", c.block, c.max_dt > 0 ? json_number(c.max_dt) : "null",
-                 c.courant, m.end_time, m.steps, m.force_evaluations, m.wall_seconds,
-                 m.energy_error, m.momentum_error, json_number(saving), json_number(energy_ratio),
-                 m.stable);
+                 "\"angular_momentum_error\": {:.6g}, \"saving_vs_global\": {}, "
+                 "\"energy_error_vs_global\": {}, \"stable\": {}}}\n",
+                 name, n, omp_get_max_threads(), integrator, c.block, max_dt, c.courant,
+                 m.end_time, m.steps, m.force_evaluations, m.wall_seconds, m.energy_error,
+                 m.momentum_error, m.angular_momentum_error, json_number(saving),
+                 json_number(energy_ratio), m.stable);
     else
-      fmt::print("{:8} {:6} C0={:<5.3g} max_dt={:<9.3g} {:6} steps {:12.0f} force evaluations "
+      fmt::print("{:8} {:6} C0={:<5.3g} max_dt={:<9} {:6} steps {:12.0f} force evaluations "
                  "{:8.1f} s  energy {:+.2e}  momentum {:.2e}{}\n",
-                 c.beeman ? "beeman" : "leapfrog", c.block ? "block" : "global", c.courant,
-                 c.max_dt, m.steps, m.force_evaluations, m.wall_seconds, m.energy_error,
-                 m.momentum_error,
-                 compare ? fmt::format("  ({:.1f}x fewer evaluations, energy error {:.2f}x)",
+                 integrator, c.block ? "block" : "global", c.courant,
+                 c.max_dt > 0 ? fmt::format("{:.3g}", c.max_dt) : "none", m.steps,
+                 m.force_evaluations, m.wall_seconds, m.energy_error, m.momentum_error,
+                 compare ? fmt::format("  ({:.2f}x fewer evaluations, energy error {:.2f}x)",
                                        saving, energy_ratio)
                          : "");
     std::fflush(stdout);
   };
 
+  // The reference, global leapfrog at the scene's Courant number, also fixes the end time.
   const Configuration reference{false, false, 0, courant};
   const Measurement reference_run =
       measure(initial, scene.start_time, reference, end, o.steps, nullptr);
   if (!end) end = reference_run.end_time;
+  fmt::print(stderr,
+             "sphlab: bench timesteps on {} ({} particles, {} threads): every configuration runs "
+             "from t = {:.6g} to {:.6g} {} ({}); the first global step is {:.3g} s\n",
+             name, n, omp_get_max_threads(), scene.start_time / scene.units.time,
+             *end / scene.units.time, scene.units.time_name,
+             o.end >= 0 ? "--end" : fmt::format("what global leapfrog reaches in --steps {}", o.steps),
+             first_step);
   report(reference, reference_run);
-  report({true, false, 0, courant}, measure(initial, scene.start_time, {true, false, 0, courant}, end, 0, nullptr));
-  const Configuration half{false, false, 0, courant / 2};
-  report(half, measure(initial, scene.start_time, half, end, 0, nullptr));
-  // Block steps: the longest bin 16, 64 and 256 times the smallest step at the start (the
-  // global step), at both Courant numbers.
-  for (const double c0 : {courant, courant / 2})
-    for (const double factor : {16.0, 64.0, 256.0}) {
-      const Configuration block{false, true, factor * first_step * c0 / courant, c0};
-      report(block, measure(initial, scene.start_time, block, end, 0, &histogram));
-    }
-  if (!o.json) fmt::print("time-bin histogram: {}\n", histogram.path().string());
+  auto run = [&](const Configuration& c, CsvFile* bins) {
+    report(c, measure(initial, scene.start_time, c, end, 0, bins));
+  };
+  run({true, false, 0, courant}, nullptr);
+  // Block steps: the cycle chosen by the particles, then the thesis's user-defined largest step
+  // at 8 and 2 times the first global step (bins fixed in advance: each step rounded down).
+  run({false, true, 0, courant}, &histogram);
+  run({false, true, 8 * first_step, courant}, nullptr);
+  run({false, true, 2 * first_step, courant}, nullptr);
+  run({false, false, 0, courant / 2}, nullptr);
+  run({false, true, 0, courant / 2}, nullptr);
+  fmt::print(stderr, "sphlab: wrote {} and {}\n", table.path().string(), histogram.path().string());
+  if (o.chart) draw_charts(folder, o.json);
 }
 
 }  // namespace
@@ -219,17 +275,20 @@ void add_timestep_bench(CLI::App& bench) {
       "timesteps",
       "Particle-force evaluations, wall time and energy and momentum errors of global Beeman, "
       "global leapfrog and block leapfrog (several max steps and Courant numbers) on a scene, "
-      "to the same end time; particles per time bin as CSV");
+      "to the same end time; writes timesteps.csv, time_bins.csv and their charts");
   cmd->add_option("--scene", o->scene, "Scene file (TOML)")->required();
   cmd->add_option("--set", o->overrides, "Override a scene key, as for `sphlab run`")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--end", o->end,
                   "Simulated time after the scene's start, in its time unit (default: what global "
-                  "leapfrog reaches in --steps steps)");
-  cmd->add_option("--steps", o->steps, "Steps of the global-leapfrog reference without --end");
-  cmd->add_option("--histogram", o->histogram, "CSV of particles per time bin (block runs)");
+                  "leapfrog at the scene's Courant number reaches in --steps steps)");
+  cmd->add_option("--steps", o->steps, "Steps of the global-leapfrog reference without --end")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", o->out, "Folder for the CSVs and charts (default output/bench_timesteps/<scene>/)");
   cmd->add_flag("--json", o->json, "One JSON object per line and configuration");
+  cmd->add_flag("!--no-chart", o->chart, "Skip the matplotlib charts");
   cmd->callback([o] { run_timestep_bench(*o); });
 }
 

@@ -142,8 +142,12 @@ render::FrameView FrameViews::view(const Simulation& sim) {
   for (const BodySpec& b : scene_.bodies) frame.body_colours.push_back(b.colour);
   const PointMass* planet = nullptr;
   for (const PointMass& point : sim.points()) {
-    const auto& colour = point.body < scene_.bodies.size() ? scene_.bodies[point.body].colour
-                                                           : std::array<float, 3>{1, 1, 1};
+    // Sinks are the stars that formed: bright blue-white, which no colour map's dense end
+    // (red to white, thesis Figure 19) shares.
+    constexpr std::array<float, 3> star_colour{0.55f, 0.9f, 1.0f};
+    const auto& colour = point.sink ? star_colour
+                         : point.body < scene_.bodies.size() ? scene_.bodies[point.body].colour
+                                                             : std::array<float, 3>{1, 1, 1};
     frame.markers.push_back({to_array(point.position), point.radius, colour});
     if (point.name == scene_.render.roche_planet) planet = &point;
   }

@@ -141,6 +141,12 @@ int run_command(const RunOptions& options) {
       relative_change(b.momentum, a.momentum, std::max(momentum_scale, 1e-300)),
       relative_change(b.angular_momentum, a.angular_momentum,
                       std::max(a.angular_momentum.norm(), 1e-300)));
+  if (sim.accreted_particles() > 0) {
+    const Simulation::AccretionBalance balance = sim.accretion_balance();
+    fmt::print("  sinks: {} formed, {} gas particles accreted; the merges changed total mass by "
+               "{:.1e} and linear momentum by {:.1e} (relative, largest single step)\n",
+               sim.sinks_formed(), sim.accreted_particles(), balance.mass, balance.momentum);
+  }
   if (!outcome.stable) {
     fmt::print(stderr, "sphlab: the run went unstable and stopped: {}\n", outcome.diagnosis);
     fmt::print(stderr, "sphlab: kept the movie and diagnostics up to the last good output\n");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 
 #include "sim/gravity/point_masses.hpp"
@@ -155,11 +156,18 @@ double Simulation::allowed_dt() const {
   const auto& settings = config_.timestep;
   if (settings.fixed_dt > 0 && !block_steps()) return settings.fixed_dt;
   double dt = leapfrog() ? smallest_step() : limits_.smallest();
-  if (block_steps()) {
-    // The longest bin: max_dt, or without one the longest step any particle allows.
-    dt = 0;
-    for (const double step : gas_.time_step) dt = std::max(dt, step);
-    if (gas_.size() == 0) dt = point_step_;
+  if (block_steps() && gas_.size() > 0) {
+    // The cycle (the longest bin) is the smallest step times the least power of two that
+    // reaches the longest step: the finest bin then steps at exactly the smallest step, as a
+    // global step would, instead of up to half of it (bins of a cycle fixed in advance round
+    // every step down by up to 2x, thesis §7.2.4). max_dt, when given, caps it (the thesis's
+    // user-defined largest step).
+    const auto [shortest, longest] = std::minmax_element(gas_.time_step.begin(), gas_.time_step.end());
+    const double smallest = std::min(*shortest, point_step_);
+    dt = *longest;
+    if (smallest > 0 && std::isfinite(smallest) && std::isfinite(*longest))
+      dt = std::ldexp(smallest, std::min(static_cast<int>(std::ceil(std::log2(*longest / smallest))),
+                                         timestep::max_depth));
   }
   if (settings.max_dt > 0) dt = std::min(dt, settings.max_dt);
   return dt;
@@ -320,15 +328,50 @@ void Simulation::form_sinks_and_accrete() {
   if (!config_.gravity.enabled) return;
   const double eps = config_.gravity.softening, G = config_.gravity.G;
   flags_.assign(gas_.size(), 0);
+  const std::vector<PointMass> points_before = points_;
   sinks::AccretionResult result;
   if (config_.sinks.enabled && hydro_on())
     result += sinks::form_sinks(gas_, points_, neighbours_, active_, config_.sinks, eps, G, flags_);
   result += sinks::accrete(gas_, points_, eps, G, active_.is_all() ? nullptr : &active_,
                            config_.sinks.angular_momentum_check, flags_);
-  if (result.absorbed > 0) gas_.remove_if(flags_);
+  if (result.absorbed > 0) {
+    check_accretion_balance(points_before);
+    gas_.remove_if(flags_);
+  }
   accreted_energy_ += result.energy_removed;
   accreted_particles_ += result.absorbed;
   sinks_formed_ += result.sinks_formed;
+}
+
+// Mass and momentum of the points before a merge plus the gas they took, against the points
+// after it (new sinks included), while the absorbed gas is still flagged in flags_.
+void Simulation::check_accretion_balance(const std::vector<PointMass>& points_before) {
+  double mass_before = 0, mass_after = 0, total_mass = 0, momentum_scale = 0;
+  Vec3 momentum_before = Vec3::Zero(), momentum_after = Vec3::Zero();
+  for (const PointMass& p : points_before) {
+    mass_before += p.mass;
+    momentum_before += p.mass * p.velocity;
+  }
+  for (const PointMass& p : points_) {
+    mass_after += p.mass;
+    momentum_after += p.mass * p.velocity;
+    total_mass += p.mass;
+    momentum_scale += p.mass * p.velocity.norm();
+  }
+  for (std::size_t i = 0; i < gas_.size(); ++i) {
+    if (flags_[i]) {
+      mass_before += gas_.mass[i];
+      momentum_before += gas_.mass[i] * gas_.velocity[i];
+    } else {
+      total_mass += gas_.mass[i];
+      momentum_scale += gas_.mass[i] * gas_.velocity[i].norm();
+    }
+  }
+  accretion_balance_.mass =
+      std::max(accretion_balance_.mass, std::abs(mass_after - mass_before) / total_mass);
+  accretion_balance_.momentum =
+      std::max(accretion_balance_.momentum,
+               (momentum_after - momentum_before).norm() / std::max(momentum_scale, 1e-300));
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -90,6 +90,15 @@ class Simulation {
   double last_dt() const { return dt_previous_; }
   std::size_t accreted_particles() const { return accreted_particles_; }
   std::size_t sinks_formed() const { return sinks_formed_; }
+  // What sink formation and accretion did to the totals, the largest change over all steps so
+  // far: of total mass (relative to it) and of linear momentum (relative to sum m|v|), summing
+  // the point masses and the gas they absorbed before and after each merge. Round-off only:
+  // absorb() moves mass and momentum, it does not make them (sinks/accretion.hpp).
+  struct AccretionBalance {
+    double mass = 0;
+    double momentum = 0;
+  };
+  AccretionBalance accretion_balance() const { return accretion_balance_; }
 
  private:
   bool leapfrog() const { return std::holds_alternative<LeapfrogIntegrator>(config_.integrator); }
@@ -110,6 +119,7 @@ class Simulation {
   void refresh_inactive_neighbours();
   void compute_forces(bool adapt_smoothing);
   void form_sinks_and_accrete();
+  void check_accretion_balance(const std::vector<PointMass>& points_before);
   void update_limits();
 
   PhysicsConfig config_;
@@ -127,6 +137,7 @@ class Simulation {
   double accreted_energy_ = 0;
   std::size_t accreted_particles_ = 0;
   std::size_t sinks_formed_ = 0;
+  AccretionBalance accretion_balance_;
   timestep::Limits limits_;  // Beeman's global limits (eq. 55, 58, 59)
 
   // Leapfrog: the current cycle, from cycle_start_ for cycle_length_ seconds, at tick now_.
