@@ -129,6 +129,22 @@ TEST_F(BadScene, UnknownChoiceIsRefused) {
                  {"physics.eos.type", "\"polytrope\"", "tillotson"});
 }
 
+TEST_F(BadScene, BeemanOnBlockStepsIsRefused) {
+  // Beeman's corrector (eq. 60) needs every particle's previous step; on a block time-line the
+  // particles step at different times, so the combination would be wrong, and is refused.
+  expect_refused(roche_scene, "--set integrator.block=true",
+                 {"roche.toml", "integrator.block", "leapfrog"});
+  expect_refused(scene_with(R"(\[integrator\])", "[integrator]\nblock = true"), "",
+                 {"edited.toml", "integrator.block", "leapfrog"});
+}
+
+TEST_F(BadScene, SinksNeedGravityAndHydro) {
+  expect_refused(roche_scene,
+                 "--set sinks.enabled=true --set sinks.density_threshold=1 "
+                 "--set sinks.accretion_radius=1 --set physics.gravity.enabled=false",
+                 {"sinks.enabled", "physics.gravity.enabled"});
+}
+
 TEST(Scene, OverridesReplaceValuesByDottedPath) {
   const Scene scene = load_scene(roche_scene, {"resolution.particles=1500",
                                                "bodies.moon.position=[25000, 0, 0]",
