@@ -25,7 +25,11 @@ bool at_potential_minimum(const Particles& gas, std::size_t i,
   return true;
 }
 
-// E_kin about the group's centre-of-mass motion + E_int + the group's own softened E_pot.
+// E_kin about the group's centre-of-mass motion + E_thermal + the group's own softened E_pot.
+// The thermal support is that of a monatomic gas at each particle's pressure, (3/2) P / rho
+// (Bate et al.'s alpha = E_thermal / |E_grav| counts (3/2) N k T): equal to u for the ideal gas
+// with gamma = 5/3, while with a barotropic EOS u is only the bookkeeping of compression work,
+// radiated away in the isothermal phase, and would overstate it many times in a deep collapse.
 double group_energy(const Particles& gas, const std::vector<std::size_t>& group, double softening,
                     double G) {
   double mass = 0, energy = 0;
@@ -38,7 +42,7 @@ double group_energy(const Particles& gas, const std::vector<std::size_t>& group,
   for (std::size_t x = 0; x < group.size(); ++x) {
     const std::size_t i = group[x];
     energy += 0.5 * gas.mass[i] * (gas.velocity[i] - drift).squaredNorm() +
-              gas.mass[i] * gas.internal_energy[i];
+              gas.mass[i] * 1.5 * gas.pressure[i] / gas.density[i];
     for (std::size_t y = x + 1; y < group.size(); ++y) {
       const std::size_t j = group[y];
       energy -=

@@ -28,8 +28,8 @@ struct SinkSettings {
 //   - its neighbourhood converges, div v < 0 (eq. 57),
 //   - it sits at a minimum of the potential: phi_i <= phi_j for every neighbour j,
 //   - the group of gas inside the accretion radius around it is bound,
-//     E_kin (about the group's centre-of-mass motion) + E_int + E_pot (the group's own, softened
-//     pairs) < 0.
+//     E_kin (about the group's centre-of-mass motion) + E_thermal ((3/2) P / rho per unit
+//     mass) + E_pot (the group's own, softened pairs) < 0.
 // The group is then merged into a new sink at rest in its centre of mass (absorb(): mass, momentum
 // and angular momentum conserved, the energy that leaves returned). Absorbed gas is flagged, not
 // removed. `gas.potential` must be that of the last force evaluation.
