@@ -3,13 +3,32 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cstdlib>
 #include <exception>
+
+#include <unistd.h>
 
 #include "render/allocator_tuning.hpp"
 #include "sim/app/bench_command.hpp"
 #include "sim/app/run_command.hpp"
 
+namespace {
+
+// OpenMP threads that spin while they wait for each other take the cores from a laptop's or a
+// shared machine's other jobs, and stall a whole step when one of them is descheduled. Threads
+// that sleep instead ran the 3e4-particle giant impact 1.3-2.4x faster with other jobs running
+// and as fast on an idle machine. libgomp reads the policy before main(), so the program
+// restarts itself once with it set; a policy the user chose is kept.
+void let_waiting_threads_sleep(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  ::execv("/proc/self/exe", argv);  // returns only if it failed: then run with the default
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  let_waiting_threads_sleep(argv);
   sphlab::render::tune_allocator_for_rendering();
 
   CLI::App app{"sphlab: smoothed particle hydrodynamics models of astronomy, rendered as movies"};
