@@ -74,8 +74,14 @@ void turn_about_z(FrameView& frame, double angle) {
   }
 }
 
-Camera orbiting_camera(int frame, int frames) {
-  const double angle = 2.0 * std::numbers::pi * frame / std::max(frames, 1);
+// The camera turns as a scene's orbiting camera does, one turn in 20 s of 30 fps video: frame
+// cost depends on how much the view changes between frames (the splat order carries over), so
+// a bench that spun the camera once round in however many frames it drew would measure 20
+// frames at 2.5x the per-frame cost of 120.
+constexpr int kFramesPerTurn = 600;
+
+Camera orbiting_camera(int frame) {
+  const double angle = 2.0 * std::numbers::pi * frame / kFramesPerTurn;
   Camera camera;
   camera.position = {6.0 * std::cos(angle), 1.5, 6.0 * std::sin(angle)};
   camera.target = {0, 0, 0};
@@ -111,7 +117,7 @@ RenderBenchResult bench_render(const RenderBenchOptions& options) {
   TrailHistory trails(std::max(options.trail_frames, 1));
   // Warm-up: compiles shaders, sizes buffers, sets the range, and fills the trails' history.
   for (int i = 0; i < std::max(options.trail_frames, 1); ++i) {
-    frame.camera = orbiting_camera(0, options.frames);
+    frame.camera = orbiting_camera(0);
     renderer.draw(frame, settings, trails);
     trails.remember(frame);
     turn_about_z(frame, kTrailTurnRadians);
@@ -120,7 +126,7 @@ RenderBenchResult bench_render(const RenderBenchOptions& options) {
   std::vector<Image> stored;
   std::vector<double> seconds;
   for (int i = 0; i < options.frames; ++i) {
-    frame.camera = orbiting_camera(i, options.frames);
+    frame.camera = orbiting_camera(i);
     Image image = renderer.draw(frame, settings, trails);
     if (options.trail_frames > 0) {
       trails.remember(frame);
