@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # sphlab's set-up on a fresh Debian 12 machine, in one step each way:
-#   ./setup.sh run    install what is missing, build (Release), render the default scene to output/
+#   ./setup.sh run    install what is missing, build (Release), render the Roche break-up (a minute)
+#                     and then the default scene, the giant impact (about ten minutes), to output/
 #   ./setup.sh test   install what is missing, build (Release), run the whole test suite (CI)
 # Installing is idempotent and quick once everything is there.
 set -euo pipefail
@@ -31,7 +32,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 
 case "${1:-run}" in
-  run) build/sphlab run scenes/giant_impact.toml ;;
+  run) build/sphlab run scenes/roche.toml && build/sphlab run scenes/giant_impact.toml ;;
   test) ctest --test-dir build -L 'unit|validation' --output-on-failure -j"$(nproc)" ;;
   *) echo "usage: $0 [run|test]" >&2; exit 2 ;;
 esac
