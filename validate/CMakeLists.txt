@@ -37,3 +37,20 @@ target_include_directories(sphlab_report PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sphlab_report PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(sphlab_report PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The validation cases of `sphlab validate`: simulations against the analytic references,
+# written into the report.
+add_library(sphlab_validation STATIC
+  cases/checks.cpp
+  cases/stars.cpp
+  cases/measures.cpp
+  cases/drive.cpp
+  cases/conservation.cpp
+  cases/kernel_case.cpp
+  cases/polytrope_case.cpp
+  cases/jeans_case.cpp
+  cases/cold_collapse_case.cpp
+)
+target_include_directories(sphlab_validation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_validation PUBLIC sphlab_sim sphlab_report sphlab_analytic
+  PRIVATE fmt::fmt)

@@ -2,7 +2,7 @@
 
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
-#include "sim/kernels/poly6.hpp"
+#include "sim/kernels/kernel_choice.hpp"
 #include "sim/tree/neighbours.hpp"
 
 namespace sphlab::hydro {
@@ -28,6 +28,13 @@ void compute_density(Particles& p, const tree::NeighbourLists& neighbours) {
     p.density[i] = rho;
     p.neighbour_count[i] = inside_own_h;
   }
+}
+
+// The same with the kernel chosen at run time (PhysicsConfig's hydro.kernels.density).
+inline void compute_density(kernels::KernelName kernel, Particles& p,
+                            const tree::NeighbourLists& neighbours) {
+  kernels::with_kernel(kernel,
+                       [&]<class Kernel>(Kernel) { compute_density<Kernel>(p, neighbours); });
 }
 
 }  // namespace sphlab::hydro

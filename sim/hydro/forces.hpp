@@ -4,7 +4,7 @@
 
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
-#include "sim/kernels/spiky.hpp"
+#include "sim/kernels/kernel_choice.hpp"
 #include "sim/tree/neighbours.hpp"
 
 namespace sphlab::hydro {
@@ -91,6 +91,14 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
     p.velocity_divergence[i] = divergence / self.density;
     p.max_mu[i] = max_mu;
   }
+}
+
+// The same with the gradient kernel chosen at run time (PhysicsConfig's hydro.kernels.gradient).
+inline void compute_hydro_forces(kernels::KernelName gradient_kernel, Particles& p,
+                                 const tree::NeighbourLists& neighbours, const Viscosity& visc) {
+  kernels::with_kernel(gradient_kernel, [&]<class Kernel>(Kernel) {
+    compute_hydro_forces<Kernel>(p, neighbours, visc);
+  });
 }
 
 }  // namespace sphlab::hydro

@@ -1,12 +1,37 @@
 #include "sim/ic/relax.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "sim/ic/sphere.hpp"
 #include "sim/run/simulation.hpp"
 
 namespace sphlab::ic {
+
+namespace {
+
+// u_i = profile(m_i, rho_i), m_i the fraction of the mass closer to the centre of mass than
+// particle i (counted at its middle, so that the centre is 1/(2N) and the surface 1 - 1/(2N)).
+void impose_internal_energy(Particles& p, const RelaxSettings& settings) {
+  const Vec3 centre = centre_of_mass(p);
+  std::vector<std::uint32_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return (p.position[a] - centre).squaredNorm() < (p.position[b] - centre).squaredNorm();
+  });
+  double mass = 0;
+  for (const double m : p.mass) mass += m;
+  double inside = 0;
+  for (const std::uint32_t i : order) {
+    const double fraction = (inside + 0.5 * p.mass[i]) / mass;
+    p.internal_energy[i] = settings.internal_energy_profile(fraction, p.density[i]);
+    inside += p.mass[i];
+  }
+}
+
+}  // namespace
 
 RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
                        const RelaxSettings& settings) {
@@ -19,10 +44,16 @@ RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
 
   Simulation sim(physics, std::move(body), {});
   sim.initialise(true);
+  const bool impose = static_cast<bool>(settings.internal_energy_profile);
+  if (impose) {
+    impose_internal_energy(sim.gas(), settings);
+    sim.initialise();  // forces from the imposed u
+  }
   const double t_min = settings.min_dynamical_times * report.dynamical_time;
   const double t_max = settings.max_dynamical_times * report.dynamical_time;
   while (sim.time() < t_max) {
     sim.step(std::numeric_limits<double>::infinity());
+    if (impose) impose_internal_energy(sim.gas(), settings);
     const Diagnostics d = sim.diagnostics();
     report.kinetic_ratio = d.kinetic_energy / std::abs(d.potential_energy);
     if (sim.time() >= t_min && report.kinetic_ratio < settings.kinetic_ratio) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
 
@@ -11,6 +13,12 @@ struct RelaxSettings {
   double min_dynamical_times = 3;
   double max_dynamical_times = 30;
   double damping_dynamical_times = 1;  // drag time scale, in units of t_dyn
+  // For an EOS whose pressure depends on u (ideal gas): the body's thermal structure, u as a
+  // function of the enclosed-mass fraction m and the particle's density, re-imposed after every
+  // step so that the body settles with that structure in its mass coordinate (as Phantom's
+  // relaxation holds a star's entropy profile, Lau et al. 2022, MNRAS 512, 5435, appendix C).
+  // Empty: u follows the EOS (barotropic) or the energy equation.
+  std::function<double(double mass_fraction, double density)> internal_energy_profile;
 };
 
 struct RelaxReport {

@@ -17,6 +17,7 @@ struct HydroConfig {
   bool viscosity_enabled = true;
   hydro::Viscosity viscosity;
   smoothing::Settings smoothing;
+  kernels::KernelSelection kernels;  // density and pressure-gradient kernels
 };
 
 struct GravityConfig {

@@ -30,13 +30,13 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
     // of h per sweep is below 0.1%.
     while (sweeps < max_relaxation_sweeps) {
       find_neighbours();
-      hydro::compute_density(gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
       ++sweeps;
       if (smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing).mean < 1e-3) break;
     }
     if (internal_energy_from_eos) {
       find_neighbours();
-      hydro::compute_density(gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
       for (std::size_t i = 0; i < gas_.size(); ++i)
         gas_.internal_energy[i] =
             eos::initial_internal_energy(config_.eos, gas_.density[i], gas_.internal_energy[i]);
@@ -52,12 +52,12 @@ void Simulation::compute_forces(bool adapt_smoothing) {
   if (hydro_config.enabled && gas_.size() > 0) {
     if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, hydro_config.smoothing);
     find_neighbours();
-    hydro::compute_density(gas_, neighbours_);
+    hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
     eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure,
                   gas_.sound_speed);
     hydro::Viscosity viscosity = hydro_config.viscosity;
     if (!hydro_config.viscosity_enabled) viscosity.alpha = viscosity.beta = 0;
-    hydro::compute_hydro_forces(gas_, neighbours_, viscosity);
+    hydro::compute_hydro_forces(hydro_config.kernels.gradient, gas_, neighbours_, viscosity);
   } else {
     std::fill(gas_.acceleration.begin(), gas_.acceleration.end(), Vec3::Zero());
     std::fill(gas_.internal_energy_rate.begin(), gas_.internal_energy_rate.end(), 0.0);

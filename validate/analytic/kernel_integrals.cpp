@@ -1,6 +1,9 @@
 #include "validate/analytic/kernel_integrals.hpp"
 
+#include <gsl/gsl_integration.h>
+
 #include <cmath>
+#include <memory>
 
 #include "validate/analytic/constants.hpp"
 #include "validate/analytic/gsl_support.hpp"
@@ -24,6 +27,23 @@ double kernel_gradient_norm_integral(const RadialFunction& gradient, double h) {
 
 double kernel_gradient_norm_from_kernel(const RadialFunction& kernel, double h) {
   return 8 * pi * detail::integrate([&](double r) { return r * kernel(r, h); }, 0, h);
+}
+
+double radial_fourier_transform(const RadialFunction& f, double k, double h) {
+  if (k == 0) return kernel_volume_integral(f, h);
+  const std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)>
+      rule(gsl_integration_glfixed_table_alloc(20), gsl_integration_glfixed_table_free);
+  const int pieces = 2 * (static_cast<int>(std::ceil(k * h / (2 * pi))) + 1);
+  const double width = h / pieces;
+  double sum = 0;
+  for (int piece = 0; piece < pieces; ++piece)
+    for (std::size_t node = 0; node < 20; ++node) {
+      double x = 0, weight = 0;
+      gsl_integration_glfixed_point(piece * width, (piece + 1) * width, node, &x, &weight,
+                                    rule.get());
+      sum += weight * x * f(x, h) * std::sin(k * x);
+    }
+  return 4 * pi * sum / k;
 }
 
 double kernel_column_integral(const RadialFunction& kernel, double projected_distance, double h) {

@@ -26,6 +26,16 @@ double kernel_gradient_moment(const RadialFunction& gradient, double h);
 double kernel_gradient_norm_integral(const RadialFunction& gradient, double h);
 double kernel_gradient_norm_from_kernel(const RadialFunction& kernel, double h);  // 8 pi int r W dr
 
+// The 3-D Fourier transform of a radial function f with support h,
+//   F(k) = int f(|x|) exp(-i k.x) dV = (4 pi / k) int_0^h r f(r) sin(k r) dr,  F(0) = int f dV,
+// by 20-point Gauss-Legendre rules on an even number of equal pieces, each at most half a period
+// of the sine: exact to round-off for the piecewise polynomial kernels (the cubic spline's break
+// at h/2 falls on a piece boundary). By Poisson's summation formula a lattice sum is
+//   V_cell sum_j f(x_j - x_0) = sum over the reciprocal lattice G of F(|G|),
+// so the error of an SPH sum on a uniform lattice is sum_{G != 0} F(|G|) and bounded by the sum
+// of |F| over those vectors.
+double radial_fourier_transform(const RadialFunction& f, double k, double h);
+
 // The column (2-D projected) kernel of a 3-D kernel at projected distance R:
 //   Sigma(R, h) = int W((R^2 + z^2)^(1/2), h) dz = 2 int_0^((h^2 - R^2)^(1/2)) W dz,
 // zero for R >= h. Column densities are sums of m Sigma; for poly6 (eq. 22) it is

@@ -1,0 +1,103 @@
+#pragma once
+
+// The validation cases of `sphlab validate`. Each returns one report::Case (checks with metric,
+// value, tolerance and the reason for it, and captioned charts); the settings say at what
+// resolution, with defaults for each tier that registry.cpp uses and tests shrink.
+#include <cstddef>
+#include <vector>
+
+#include "validate/cases/context.hpp"
+#include "validate/report/report.hpp"
+
+namespace sphlab::validation {
+
+// Kernel normalisation and consistency (kernel_case.cpp).
+report::Case kernel_case(const Context& context);
+
+// Polytrope equilibrium (polytrope_case.cpp).
+struct PolytropeRun {
+  double index = 1;
+  std::size_t particles = 1000;
+};
+struct PolytropeSettings {
+  std::vector<PolytropeRun> stars;
+  double hold_dynamical_times = 20;
+};
+PolytropeSettings polytrope_settings(Tier tier);
+report::Case polytrope_case(Context& context, const PolytropeSettings& settings);
+
+// Jeans collapse of uniform isothermal spheres (jeans_case.cpp).
+struct JeansSettings {
+  std::size_t particles = 1000;
+  std::vector<double> mass_ratios = {0.25, 0.5, 2, 4};  // M / M_J (virial form): the checks
+  std::vector<double> scan;       // M / M_J for the threshold: its bracket is then bisected
+  int bisection_steps = 2;
+  double end_free_fall_times = 2;  // collapse = central density up 10x within this time
+  double collapse_growth = 10;
+};
+JeansSettings jeans_settings(Tier tier);
+report::Case jeans_case(Context& context, const JeansSettings& settings);
+
+// Pressureless homologous collapse (cold_collapse_case.cpp).
+struct ColdCollapseSettings {
+  std::size_t particles = 2000;
+  double softening = 0.01;  // Plummer length in units of the initial radius
+  double courant = 0.3;
+};
+ColdCollapseSettings cold_collapse_settings(Tier tier);
+report::Case cold_collapse_case(Context& context, const ColdCollapseSettings& settings);
+
+// What one cold collapse measured (shared with the speed-accuracy charts).
+struct ColdCollapseResult {
+  double collapse_time = 0;  // fitted, in units of t_ff
+  double curve_error = 0;    // rms |R/R0 - analytic| of the 90 %-mass radius before 0.9 t_ff
+  double seconds = 0;
+  std::vector<double> t, r10, r50, r90;  // t / t_ff and Lagrangian radii / their start
+};
+ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& settings,
+                                 const PhysicsConfig* physics_override = nullptr,
+                                 bool record = true);
+
+// Roche break-up of a fluid moon (roche_case.cpp).
+struct RocheSettings {
+  std::size_t particles = 1000;
+  std::vector<double> distances = {0.6, 0.8, 1.2, 1.6};  // in units of the fluid Roche limit
+  double orbits = 2;          // run time, in orbital periods at the distance
+  int bisection_steps = 3;
+  double bound_threshold = 0.5;  // disrupted: less than this fraction of the mass still bound
+};
+RocheSettings roche_settings(Tier tier);
+report::Case roche_case(Context& context, const RocheSettings& settings);
+
+// The moon's fate at one distance (in units of the fluid Roche limit).
+struct RocheOutcome {
+  double distance = 0;
+  double bound_fraction = 0;
+  bool disrupted = false;
+  double seconds = 0;
+  std::vector<double> t, bound;  // t / orbital period and the bound fraction then
+};
+RocheOutcome roche_orbit(Context& context, const RocheSettings& settings, double distance,
+                         bool record = true);
+// The critical distance by bisection between a disrupted and a surviving distance.
+struct RocheBisection {
+  double inside = 0, outside = 0;  // last disrupted and first surviving distance
+  double critical() const { return 0.5 * (inside + outside); }
+  double seconds = 0;
+};
+RocheBisection roche_bisection(Context& context, const RocheSettings& settings, double inside,
+                               double outside);
+
+// Speed against accuracy (speed_accuracy.cpp).
+report::Case speed_accuracy_polytrope(Context& context);
+report::Case speed_accuracy_jeans(Context& context);
+report::Case speed_accuracy_roche(Context& context);
+
+// Where methods fail (failure_studies.cpp).
+report::Case failure_courant(Context& context);
+report::Case failure_no_viscosity(Context& context);
+report::Case failure_poly6_pressure(Context& context);
+report::Case failure_global_smoothing(Context& context);
+report::Case failure_barnes_hut_momentum(Context& context);
+
+}  // namespace sphlab::validation

@@ -1,0 +1,31 @@
+#pragma once
+
+// Conservation of energy, linear and angular momentum in every validation run, with bounds that
+// depend on the methods the run used.
+#include <string>
+
+#include "sim/run/config.hpp"
+#include "validate/cases/context.hpp"
+#include "validate/cases/drive.hpp"
+#include "validate/report/report.hpp"
+
+namespace sphlab::validation {
+
+// The scales the errors are measured against: the system's mass, a length and a speed (e.g. a
+// star's radius and sqrt(G M / R), or an orbit's separation and speed).
+struct RunScales {
+  double mass = 1, length = 1, speed = 1;
+};
+
+// The run's errors (start to end) and its method-dependent bounds (conservation.cpp says why).
+ConservationRecord conservation_record(std::string case_name, std::string run,
+                                       std::string description, const PhysicsConfig& physics,
+                                       const RunResult& result, const RunScales& scales);
+
+// A words-only description of the methods, e.g. "fmm (theta 0.35), poly6/spiky, C = 0.3".
+std::string describe_methods(const PhysicsConfig& physics);
+
+// The conservation case: three checks (energy, momentum, angular momentum) per recorded run.
+report::Case conservation_case(const Context& context);
+
+}  // namespace sphlab::validation
