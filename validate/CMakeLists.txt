@@ -50,6 +50,8 @@ add_library(sphlab_validation STATIC
   cases/polytrope_case.cpp
   cases/jeans_case.cpp
   cases/cold_collapse_case.cpp
+  cases/roche_case.cpp
+  cases/registry.cpp
 )
 target_include_directories(sphlab_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_validation PUBLIC sphlab_sim sphlab_report sphlab_analytic

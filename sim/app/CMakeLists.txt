@@ -6,7 +6,8 @@ add_executable(sphlab
   bench_gravity.cpp
   progress_display.cpp
   frame_view.cpp
+  validate_command.cpp
 )
-target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render CLI11::CLI11 fmt::fmt)
+target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render sphlab_validation CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,6 +8,7 @@
 #include "render/allocator_tuning.hpp"
 #include "sim/app/bench_command.hpp"
 #include "sim/app/run_command.hpp"
+#include "sim/app/validate_command.hpp"
 
 int main(int argc, char** argv) {
   sphlab::render::tune_allocator_for_rendering();
@@ -30,6 +31,17 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("--frames", run_options.frames, "Also write every frame as PNG to DIR/frames/");
+  sphlab::app::ValidateOptions validate_options;
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Run the validation cases; write DIR/report.html, report.json and junit.xml");
+  validate->add_flag("--quick", validate_options.quick,
+                     "Reduced resolution: every case family in about a minute on two cores");
+  validate->add_option("--out", validate_options.out, "Report folder (default: output/validate)");
+  validate->add_option("--only", validate_options.only, "Run only these cases (names as reported)")
+      ->expected(1, -1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  validate->add_option("--compare", validate_options.compare,
+                       "An earlier report.json: mark every metric that got worse beyond noise");
   sphlab::app::add_bench_commands(app);
 
   // Runs after parsing, before any subcommand's callback.
@@ -48,6 +60,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return sphlab::app::run_command(run_options);
+    if (*validate) return sphlab::app::validate_command(validate_options);
   } catch (const std::exception& error) {
     fmt::print(stderr, "sphlab: error: {}\n", error.what());
     return 1;

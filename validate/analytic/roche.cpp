@@ -29,3 +29,17 @@ double roche_limit_from_masses(RocheSatellite satellite, double satellite_radius
 }
 
 }  // namespace sphlab::analytic
+
+namespace sphlab::analytic {
+
+double roche_lobe_radius(double mass_ratio, double separation) {
+  const double q23 = std::cbrt(mass_ratio * mass_ratio);
+  return separation * 0.49 * q23 / (0.6 * q23 + std::log1p(std::cbrt(mass_ratio)));
+}
+
+double roche_lobe_filling_distance(double satellite_radius, double planet_mass,
+                                   double satellite_mass) {
+  return satellite_radius / roche_lobe_radius(satellite_mass / planet_mass, 1.0);
+}
+
+}  // namespace sphlab::analytic

@@ -44,3 +44,16 @@ double roche_limit_from_masses(RocheSatellite satellite, double satellite_radius
                                double planet_mass, double satellite_mass);
 
 }  // namespace sphlab::analytic
+
+namespace sphlab::analytic {
+
+// Eggleton's (1983, ApJ 268, 368) fit to the volume-equivalent radius of the Roche lobe of a body
+// of mass M_2 orbiting M_1 at separation a, q = M_2 / M_1 (accurate to 1 % for all q):
+//   r_L / a = 0.49 q^(2/3) / (0.6 q^(2/3) + ln(1 + q^(1/3))).
+double roche_lobe_radius(double mass_ratio, double separation);
+
+// The separation at which a satellite of radius R fills its Roche lobe: R / (r_L / a).
+double roche_lobe_filling_distance(double satellite_radius, double planet_mass,
+                                   double satellite_mass);
+
+}  // namespace sphlab::analytic

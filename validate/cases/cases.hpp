@@ -42,7 +42,9 @@ report::Case jeans_case(Context& context, const JeansSettings& settings);
 struct ColdCollapseSettings {
   std::size_t particles = 2000;
   double softening = 0.01;  // Plummer length in units of the initial radius
-  double courant = 0.3;
+  // Half the code's default: the energy error of the late collapse falls as C^3 here (5.4e-3 at
+  // C = 0.3, 6.4e-4 at 0.15 for N = 1000), and at 0.3 it reaches the conservation bound.
+  double courant = 0.15;
 };
 ColdCollapseSettings cold_collapse_settings(Tier tier);
 report::Case cold_collapse_case(Context& context, const ColdCollapseSettings& settings);

@@ -77,7 +77,7 @@ ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& s
     out.r10.push_back(a / r10);
     out.r50.push_back(b / r50);
     out.r90.push_back(c / r90);
-    return c / r90 >= 0.5 * fit_floor;
+    return c / r90 >= fit_floor;  // nothing is measured below the fit floor
   });
   out.collapse_time = fitted_collapse_time(out.t, out.r90);
   double sum2 = 0;

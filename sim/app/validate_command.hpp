@@ -1,0 +1,21 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphlab::app {
+
+struct ValidateOptions {
+  bool quick = false;
+  std::filesystem::path out = "output/validate";
+  std::vector<std::string> only;  // case names
+  std::filesystem::path compare;  // an earlier report.json
+};
+
+// `sphlab validate`: runs the validation cases (validate/cases/registry.hpp) with a progress
+// line per case and writes DIR/report.json, junit.xml and report.html. Exit 0 when every check
+// passed, 1 when one failed, 2 on bad input (an unknown case name, an unreadable --compare file).
+int validate_command(const ValidateOptions& options);
+
+}  // namespace sphlab::app
