@@ -51,6 +51,8 @@ add_library(sphlab_validation STATIC
   cases/jeans_case.cpp
   cases/cold_collapse_case.cpp
   cases/roche_case.cpp
+  cases/speed_accuracy.cpp
+  cases/failure_studies.cpp
   cases/registry.cpp
 )
 target_include_directories(sphlab_validation PUBLIC ${PROJECT_SOURCE_DIR})

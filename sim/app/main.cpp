@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return sphlab::app::run_command(run_options);
-    if (*validate) return sphlab::app::validate_command(validate_options);
+    if (*validate) {
+      validate_options.adapt_threads = threads == 0;
+      return sphlab::app::validate_command(validate_options);
+    }
   } catch (const std::exception& error) {
     fmt::print(stderr, "sphlab: error: {}\n", error.what());
     return 1;

@@ -1,6 +1,10 @@
 #include "sim/app/validate_command.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <omp.h>
+
+#include <algorithm>
 
 #include <cstdio>
 #include <filesystem>
@@ -45,6 +49,7 @@ int validate_command(const ValidateOptions& options) {
     return 2;
   }
 
+  if (options.adapt_threads) omp_set_dynamic(1);
   fmt::print("sphlab validate{}: writing to {}\n", options.quick ? " --quick" : "",
              options.out.string());
   const report::Report result = validation::run_validation(request, print_progress);

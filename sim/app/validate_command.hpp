@@ -11,6 +11,10 @@ struct ValidateOptions {
   std::filesystem::path out = "output/validate";
   std::vector<std::string> only;  // case names
   std::filesystem::path compare;  // an earlier report.json
+  // Let OpenMP lower the thread count to the cores the machine's load leaves free (the cases'
+  // small particle sets lose far more to threads waiting on a busy machine than they gain);
+  // false when --threads names a count.
+  bool adapt_threads = true;
 };
 
 // `sphlab validate`: runs the validation cases (validate/cases/registry.hpp) with a progress

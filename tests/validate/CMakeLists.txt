@@ -5,3 +5,8 @@ sphlab_test(test_validate_unit LABEL unit
     test_analytic.cpp
     test_report.cpp
   LIBS sphlab_analytic sphlab_report nlohmann_json::nlohmann_json)
+
+# The validation cases at test sizes, each shown to pass and to fail with a broken routine.
+sphlab_test(test_validation_cases LABEL validation
+  SOURCES test_validation_cases.cpp
+  LIBS sphlab_validation nlohmann_json::nlohmann_json)

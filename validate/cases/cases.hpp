@@ -94,6 +94,8 @@ RocheBisection roche_bisection(Context& context, const RocheSettings& settings, 
 report::Case speed_accuracy_polytrope(Context& context);
 report::Case speed_accuracy_jeans(Context& context);
 report::Case speed_accuracy_roche(Context& context);
+report::Case speed_accuracy_gravity(Context& context);
+report::Case speed_accuracy_time_steps(Context& context);
 
 // Where methods fail (failure_studies.cpp).
 report::Case failure_courant(Context& context);

@@ -21,6 +21,16 @@ const std::vector<CaseEntry>& case_registry() {
        [](Context& c) { return cold_collapse_case(c, cold_collapse_settings(c.options().tier)); }},
       {"roche_breakup", true,
        [](Context& c) { return roche_case(c, roche_settings(c.options().tier)); }},
+      {"speed_accuracy_polytrope", false, speed_accuracy_polytrope},
+      {"speed_accuracy_jeans", false, speed_accuracy_jeans},
+      {"speed_accuracy_roche", false, speed_accuracy_roche},
+      {"speed_accuracy_gravity", false, speed_accuracy_gravity},
+      {"speed_accuracy_time_steps", false, speed_accuracy_time_steps},
+      {"failure_courant", false, failure_courant},
+      {"failure_no_viscosity", false, failure_no_viscosity},
+      {"failure_poly6_pressure", false, failure_poly6_pressure},
+      {"failure_global_smoothing", false, failure_global_smoothing},
+      {"failure_barnes_hut_momentum", false, failure_barnes_hut_momentum},
   };
   return registry;
 }

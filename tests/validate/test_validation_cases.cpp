@@ -1,0 +1,178 @@
+// The validation cases at test sizes: each passes with the physics as built, and fails when the
+// physics routine it checks is deliberately broken (validate/cases/options.hpp's Fault, a
+// test-only switch that neither the command line nor any scene can reach).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "validate/analytic/roche.hpp"
+#include "validate/cases/cases.hpp"
+#include "validate/cases/conservation.hpp"
+#include "validate/cases/registry.hpp"
+#include "validate/report/write_report.hpp"
+
+namespace sphlab::validation {
+namespace {
+
+Context context_with(Fault fault) { return Context(Options{Tier::quick, fault}); }
+
+bool all_passed(const report::Case& c) {
+  const report::Totals t = report::totals(c);
+  return t.checks > 0 && t.failed == 0 && t.not_run == 0;
+}
+
+// The names of the checks that failed, for the failure message.
+std::string failed_checks(const report::Case& c) {
+  std::string names;
+  for (const report::Check& check : c.checks)
+    if (!check.passed) names += check.name + " ";
+  return names;
+}
+
+bool check_failed(const report::Case& c, const std::string& name) {
+  for (const report::Check& check : c.checks)
+    if (check.name == name) return check.run && !check.passed;
+  ADD_FAILURE() << "no check " << name << " in " << c.name;
+  return false;
+}
+
+PolytropeSettings small_polytrope() {
+  PolytropeSettings s;
+  s.stars = {{1.0, 500}};
+  return s;
+}
+
+JeansSettings small_jeans() {
+  JeansSettings s;
+  s.particles = 500;
+  s.mass_ratios = {0.5, 2};
+  s.scan = {};
+  s.bisection_steps = 0;
+  return s;
+}
+
+ColdCollapseSettings small_cold_collapse() {
+  ColdCollapseSettings s;
+  s.particles = 500;
+  return s;
+}
+
+RocheSettings small_roche(std::vector<double> distances) {
+  RocheSettings s;
+  s.particles = 250;
+  s.distances = std::move(distances);
+  s.orbits = 1;
+  s.bisection_steps = 0;
+  return s;
+}
+
+TEST(Analytic, RocheLobeOfASmallMoonIsEggletonsLimit) {
+  // For q -> 0 Eggleton's fit tends to 0.49 q^(1/3) / (1 + ...), i.e. r_L = 0.49 q^(1/3) a to
+  // first order; at the Earth-Moon ratio the next terms make 0.1090 (1e-4: four digits).
+  EXPECT_NEAR(analytic::roche_lobe_radius(1 / 81.3, 1.0), 0.1090, 1e-4);
+  EXPECT_NEAR(analytic::roche_lobe_filling_distance(2.0, 81.3, 1.0),
+              2.0 / analytic::roche_lobe_radius(1 / 81.3, 1.0), 1e-12);
+}
+
+TEST(KernelCase, PassesAndFailsWithAMisnormalisedKernel) {
+  Context good = context_with(Fault::none);
+  const report::Case ok = kernel_case(good);
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
+  Context broken = context_with(Fault::kernel_normalisation);
+  const report::Case bad = kernel_case(broken);
+  EXPECT_TRUE(check_failed(bad, "poly6_normalisation"));
+  EXPECT_TRUE(check_failed(bad, "poly6_lattice_density"));
+}
+
+TEST(PolytropeCase, PassesAndFailsWithWeakPressure) {
+  Context good = context_with(Fault::none);
+  const report::Case ok = polytrope_case(good, small_polytrope());
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
+  EXPECT_TRUE(all_passed(conservation_case(good)));
+  Context broken = context_with(Fault::weak_pressure);
+  EXPECT_TRUE(check_failed(polytrope_case(broken, small_polytrope()), "n1_density_error"));
+}
+
+TEST(ConservationCase, FailsWhenTheRelaxationDragIsLeftOn) {
+  Context broken = context_with(Fault::drag_left_on);
+  polytrope_case(broken, small_polytrope());
+  EXPECT_TRUE(check_failed(conservation_case(broken), "polytrope_equilibrium.n1_N500.energy"));
+}
+
+TEST(JeansCase, PassesAndFailsWithTooSlowASoundSpeed) {
+  Context good = context_with(Fault::none);
+  const report::Case ok = jeans_case(good, small_jeans());
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
+  Context broken = context_with(Fault::slow_sound);
+  EXPECT_TRUE(check_failed(jeans_case(broken, small_jeans()), "M0.5MJ_does_not_collapse"));
+}
+
+TEST(ColdCollapseCase, PassesAndFailsWithTooStrongGravity) {
+  Context good = context_with(Fault::none);
+  const report::Case ok = cold_collapse_case(good, small_cold_collapse());
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
+  Context broken = context_with(Fault::strong_gravity);
+  EXPECT_TRUE(check_failed(cold_collapse_case(broken, small_cold_collapse()), "collapse_time"));
+}
+
+TEST(RocheCase, PassesAndFailsWithTooHeavyAPlanet) {
+  Context good = context_with(Fault::none);
+  const report::Case ok = roche_case(good, small_roche({0.6, 1.6}));
+  // Two distances bracket the limit; the bisection is left out at this size.
+  EXPECT_FALSE(check_failed(ok, "d0.6_disrupted"));
+  EXPECT_FALSE(check_failed(ok, "d1.6_survives"));
+  Context broken = context_with(Fault::heavy_planet);
+  EXPECT_TRUE(check_failed(roche_case(broken, small_roche({1.6})), "d1.6_survives"));
+}
+
+TEST(Registry, HoldsEveryFamilyAndRejectsUnknownNames) {
+  const std::vector<std::string> names = case_names();
+  for (const char* family : {"kernel", "polytrope", "jeans", "roche"})
+    EXPECT_TRUE(std::any_of(names.begin(), names.end(),
+                            [&](const std::string& n) { return n.find(family) == 0; }))
+        << family;
+  RunRequest request;
+  request.only = {"no_such_case"};
+  EXPECT_THROW(run_validation(request), std::invalid_argument);
+}
+
+TEST(Registry, JsonAndJUnitOfARealRunParseAndAgree) {
+  RunRequest request;
+  request.only = {"kernel_consistency"};
+  const report::Report result = run_validation(request);
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "sphlab-test-validation-report";
+  std::filesystem::remove_all(folder);
+  const report::ReportOutcome outcome = report::write_report(result, folder);
+  std::ifstream json_file(outcome.json);
+  const nlohmann::json json = nlohmann::json::parse(json_file);
+  std::size_t checks = 0, failed = 0;
+  for (const auto& c : json.at("cases"))
+    for (const auto& check : c.at("checks")) {
+      ++checks;
+      failed += !check.at("passed").get<bool>();
+      EXPECT_TRUE(check.contains("metric") && check.contains("value") &&
+                  check.contains("tolerance") && check.contains("seconds"));
+    }
+  std::stringstream xml;
+  xml << std::ifstream(outcome.junit).rdbuf();
+  auto count = [&](const std::string& tag) {
+    std::size_t n = 0;
+    for (std::size_t at = xml.str().find(tag); at != std::string::npos;
+         at = xml.str().find(tag, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<testcase "), checks);
+  EXPECT_EQ(count("<failure"), failed);
+  EXPECT_EQ(static_cast<int>(checks), outcome.totals.checks);
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace sphlab::validation

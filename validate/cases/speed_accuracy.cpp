@@ -1,0 +1,296 @@
+// Speed against accuracy (issue 6, item 4): for the polytrope, Jeans (cold collapse) and Roche
+// cases, the accuracy metric against wall time over particle number, with the fitted
+// convergence order; and against the method knobs: kernel, Courant number, gravity accuracy,
+// global against block time steps.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "sim/gravity/gravity.hpp"
+#include "sim/ic/distributions.hpp"
+#include "sim/tree/octree.hpp"
+#include "validate/cases/cases.hpp"
+#include "validate/cases/checks.hpp"
+#include "validate/cases/drive.hpp"
+#include "validate/cases/measures.hpp"
+#include "validate/cases/stars.hpp"
+
+namespace sphlab::validation {
+
+namespace {
+
+// A chart of accuracy against wall time, one point set per method.
+report::Chart cost_chart(std::string title, std::string y_label, std::string caption) {
+  return {std::move(title), "wall time (s)", std::move(y_label), true, true, {},
+          std::move(caption)};
+}
+
+}  // namespace
+
+report::Case speed_accuracy_polytrope(Context& context) {
+  report::Case c;
+  c.name = "speed_accuracy_polytrope";
+  c.description =
+      "The n = 1 star relaxed at N = 500 ... 10^4 with the thesis's kernel pair (poly6 density, "
+      "spiky pressure gradient) and with the M4 cubic spline for both: the rms density error "
+      "against Lane-Emden (polytrope_equilibrium's measure) against the build's wall time, and "
+      "its convergence order in N.";
+  const std::vector<std::size_t> sizes = {500, 1000, 2000, 4000, 10000};
+  const std::vector<std::pair<std::string, kernels::KernelSelection>> pairs = {
+      {"poly6/spiky (thesis)", {}},
+      {"cubic spline", {kernels::KernelName::cubic_spline, kernels::KernelName::cubic_spline}}};
+  report::Chart by_time = cost_chart(
+      "Polytrope n = 1: density error against cost", "rms (rho - rho_LE) / rho_c",
+      "Each point a star of N = 500 ... 10^4; the thesis's kernel pair levels off near 0.025, "
+      "the cubic spline keeps converging.");
+  report::Chart by_n{"Polytrope n = 1: density error against N", "N", "rms (rho - rho_LE) / rho_c",
+                     true, true, {},
+                     "The fitted slope is the convergence order in N (h ~ N^(-1/3))."};
+  const analytic::PolytropeProfile profile(unit_polytrope(1.0));
+  for (const auto& [label, kernels] : pairs) {
+    std::vector<double> n, seconds, errors;
+    for (const std::size_t size : sizes) {
+      const RelaxedStar& star = context.relaxed_star({1.0, size, kernels});
+      Simulation sim(star.physics, star.particles, {});
+      sim.initialise(true);
+      n.push_back(static_cast<double>(size));
+      seconds.push_back(star.seconds);
+      errors.push_back(rms_density_error(sim.gas(), profile));
+    }
+    const double order = log_log_slope(n, errors);
+    by_time.series.push_back(points(label, seconds, errors));
+    by_n.series.push_back(points(fmt::format("{} (slope {:.2f})", label, order), n, errors));
+    const bool spline = kernels.density == kernels::KernelName::cubic_spline;
+    if (spline)
+      c.checks.push_back(make_check(
+          {"cubic_spline_N10000", "rms density error at N = 10^4, cubic spline", "",
+           errors.back(), report::Comparison::at_most, 0.02, 0,
+           "the issue's goal for n = 1 at N = 10^4", "", seconds.back(), 0.1}));
+    c.checks.push_back(make_check(
+        {spline ? "cubic_spline_order" : "thesis_pair_order",
+         fmt::format("d log(error) / d log N, {}", label), "", order,
+         report::Comparison::at_most, spline ? -0.2 : 0.1, 0,
+         spline ? "smoothing errors fall as h^2 ~ N^(-2/3) at best; relaxation noise leaves "
+                  "less, but a converging method must fall at least as N^(-0.2)"
+                : "the thesis's pair stops converging (spiky's 3.7 % gradient deficit, "
+                  "kernel_consistency): it must at least not get worse with N",
+         fmt::format("Fitted order {:.2f} in N for {}.", order, label), 0, 0.3}));
+  }
+  c.charts = {by_time, by_n};
+  return c;
+}
+
+report::Case speed_accuracy_jeans(Context& context) {
+  report::Case c;
+  c.name = "speed_accuracy_jeans";
+  c.description =
+      "The cold collapse of jeans_cold_collapse at N = 500 ... 8000 with direct summation, and "
+      "at N = 4000 with each gravity method and accuracy (fmm theta 0.25 - 0.7, Barnes-Hut "
+      "theta 0.5 - 1.0): the error of the collapse time |t_c / t_ff - 1| and of the radius curve "
+      "against wall time.";
+  report::Chart by_time = cost_chart(
+      "Cold collapse: accuracy against cost", "error",
+      "Direct summation over N, and the tree methods at N = 4000: the collapse time is set by "
+      "the mean density and is right to about 2 % at any N; the curve error shrinks with N.");
+  std::vector<double> n, seconds, time_errors, curve_errors;
+  for (const std::size_t size : {500, 1000, 2000, 4000, 8000}) {
+    ColdCollapseSettings s;
+    s.particles = size;
+    const ColdCollapseResult r = cold_collapse(context, s, nullptr, false);
+    n.push_back(static_cast<double>(size));
+    seconds.push_back(r.seconds);
+    time_errors.push_back(std::abs(r.collapse_time - 1));
+    curve_errors.push_back(r.curve_error);
+  }
+  by_time.series.push_back(points("direct: |t_c/t_ff - 1|", seconds, time_errors));
+  by_time.series.push_back(points("direct: radius-curve rms", seconds, curve_errors));
+  const std::vector<std::pair<std::string, gravity::Method>> methods = {
+      {"fmm 0.25", gravity::FmmSettings{0.25}}, {"fmm 0.35", gravity::FmmSettings{0.35}},
+      {"fmm 0.5", gravity::FmmSettings{0.5}},   {"fmm 0.7", gravity::FmmSettings{0.7}},
+      {"barnes-hut 0.5", gravity::BarnesHutSettings{0.5}},
+      {"barnes-hut 1.0", gravity::BarnesHutSettings{1.0}}};
+  std::vector<double> m_seconds, m_errors;
+  double worst = 0;
+  for (const auto& [label, method] : methods) {
+    ColdCollapseSettings s;
+    s.particles = 4000;
+    PhysicsConfig physics;
+    physics.hydro.enabled = false;
+    physics.gravity.G = unit_G;
+    physics.gravity.method = method;
+    physics.gravity.softening = s.softening;
+    physics.timestep.courant = s.courant;
+    const ColdCollapseResult r = cold_collapse(context, s, &physics, false);
+    by_time.series.push_back(points(label, {r.seconds}, {std::abs(r.collapse_time - 1)}));
+    worst = std::max(worst, std::abs(r.collapse_time - 1));
+  }
+  const double order = log_log_slope(n, curve_errors);
+  c.checks.push_back(make_check(
+      {"collapse_time_all_methods", "largest |t_c / t_ff - 1| over the gravity methods, N = 4000",
+       "", worst, report::Comparison::at_most, 0.05, 0,
+       "the issue's 5 %: a force error of 1e-2 (Barnes-Hut at theta 1) changes the collapse time "
+       "by about half of it",
+       "", 0, 0.3}));
+  c.checks.push_back(make_check(
+      {"curve_order", "d log(radius-curve error) / d log N, direct summation", "", order,
+       report::Comparison::at_most, 0.1, 0,
+       "discreteness of the sphere's edge shrinks with N; the curve error must not grow",
+       fmt::format("Fitted order {:.2f} in N.", order), 0, 0.5}));
+  c.charts = {by_time, {"Cold collapse: radius-curve error against N", "N",
+                        "rms |R_90/R_90(0) - analytic|", true, true,
+                        {points(fmt::format("direct (slope {:.2f})", order), n, curve_errors)},
+                        "The homologous solution is matched better as N grows."}};
+  return c;
+}
+
+report::Case speed_accuracy_roche(Context& context) {
+  report::Case c;
+  c.name = "speed_accuracy_roche";
+  c.description =
+      "The Roche critical distance by three bisection steps in [0.8, 1.0] d_Roche for moons of "
+      "N = 250 ... 2000 (roche_breakup's set-up, 1.5 orbits): the change from the largest N "
+      "against wall time.";
+  RocheSettings s;
+  s.orbits = 1.5;
+  s.bisection_steps = 3;
+  std::vector<double> n, seconds, critical;
+  for (const std::size_t size : {250, 500, 1000, 2000}) {
+    s.particles = size;
+    const RocheBisection b = roche_bisection(context, s, 0.8, 1.0);
+    n.push_back(static_cast<double>(size));
+    seconds.push_back(b.seconds);
+    critical.push_back(b.critical());
+  }
+  std::vector<double> change;
+  for (const double d : critical) change.push_back(std::max(std::abs(d - critical.back()), 1e-3));
+  c.checks.push_back(make_check(
+      {"critical_distance_spread", "largest |d_crit(N) - d_crit(2000)| / d_Roche over N >= 500",
+       "", *std::max_element(change.begin() + 1, change.end() - 1), report::Comparison::at_most,
+       0.075, 0,
+       "three bisection steps in [0.8, 1] resolve 0.025; the critical distance should not move "
+       "by more than three brackets once the moon has 500 particles",
+       "", 0, 0.5}));
+  c.charts = {{"Roche critical distance against cost", "wall time (s)", "d_crit / d_Roche",
+               true, false, {points("N = 250, 500, 1000, 2000", seconds, critical)},
+               "Each point a bisection at one N; the critical distance settles as the moon's "
+               "surface is resolved."},
+              {"Roche critical distance against N", "N", "d_crit / d_Roche", true, false,
+               {points("bisection", n, critical)},
+               "The change with N is the resolution error of the Roche case."}};
+  return c;
+}
+
+report::Case speed_accuracy_gravity(Context& /*context*/) {
+  report::Case c;
+  c.name = "speed_accuracy_gravity";
+  c.description =
+      "One gravity evaluation of a Plummer sphere of 2 x 10^4 particles (softening 0.01) with "
+      "Barnes-Hut (theta 0.3 - 1.0, quadrupole) and the fmm cell-cell method (theta 0.25 - 0.7) "
+      "against direct summation: the rms relative force error against wall time per evaluation "
+      "(tree build included), as sim/gravity/make_charts.py charts at larger N.";
+  const Particles set = ic::plummer_sphere(20000, 1);
+  const std::size_t n = set.size();
+  tree::Octree tree;
+  const auto order = tree.build(set.position, PhysicsConfig{}.leaf_size);
+  std::vector<Vec3> position(n);
+  std::vector<double> mass(n), potential(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    position[k] = set.position[order[k]];
+    mass[k] = set.mass[order[k]];
+  }
+  gravity::Workspace workspace;
+  auto evaluate = [&](const gravity::Method& method, double& seconds) {
+    std::vector<Vec3> acceleration(n, Vec3::Zero());
+    const Stopwatch clock;
+    gravity::self_gravity(method, tree, position, mass, 0.01, 1.0, acceleration, potential,
+                          workspace);
+    seconds = clock.seconds();
+    return acceleration;
+  };
+  double direct_seconds = 0;
+  const std::vector<Vec3> reference = evaluate(gravity::DirectSettings{}, direct_seconds);
+  auto rms_error = [&](const std::vector<Vec3>& a) {
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      sum += (a[i] - reference[i]).squaredNorm() / reference[i].squaredNorm();
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  report::Chart chart = cost_chart(
+      "Gravity: force error against cost (Plummer sphere, N = 2e4)",
+      "rms relative force error",
+      fmt::format("Lower left is better; direct summation takes {:.3g} s. At equal error the "
+                  "cell-cell method is the cheaper.",
+                  direct_seconds));
+  double fmm_default_error = 0;
+  for (const bool fmm : {false, true}) {
+    std::vector<double> seconds, errors;
+    for (const double theta : fmm ? std::vector<double>{0.25, 0.35, 0.5, 0.7}
+                                  : std::vector<double>{0.3, 0.5, 0.7, 1.0}) {
+      const gravity::Method method = fmm ? gravity::Method{gravity::FmmSettings{theta}}
+                                         : gravity::Method{gravity::BarnesHutSettings{theta}};
+      double t = 0;
+      evaluate(method, t);  // warm-up: the workspace's first allocation
+      const std::vector<Vec3> a = evaluate(method, t);
+      seconds.push_back(t);
+      errors.push_back(rms_error(a));
+      if (fmm && theta == 0.35) fmm_default_error = errors.back();
+    }
+    chart.series.push_back(points(fmm ? "fmm (theta 0.25 - 0.7)" : "barnes-hut (theta 0.3 - 1)",
+                                  seconds, errors));
+  }
+  c.checks.push_back(make_check(
+      {"fmm_default_error", "rms relative force error, fmm at its default theta 0.35", "",
+       fmm_default_error, report::Comparison::at_most, 3e-3, 0,
+       "sim/gravity/README.md measures 1.3e-3 at 10^6 particles; the error grows slowly towards "
+       "small N, where cells hold fewer particles",
+       "", 0, 0.3}));
+  c.charts = {chart};
+  return c;
+}
+
+report::Case speed_accuracy_time_steps(Context& context) {
+  report::Case c;
+  c.name = "speed_accuracy_time_steps";
+  c.description =
+      "Global time steps (the thesis's §7.2 limiters scaled by the Courant number C_0) on the "
+      "cold collapse (N = 2000, direct gravity): the energy error and the collapse-time error "
+      "against wall time for C_0 = 0.05 ... 0.4, and the order of the energy error in C_0. "
+      "Block (individual) time steps, thesis §7.2.4, are issue 5's and not on this branch: "
+      "listed as not run.";
+  std::vector<double> courants = {0.05, 0.1, 0.15, 0.2, 0.3, 0.4}, seconds, energy, timing;
+  for (const double courant : courants) {
+    ColdCollapseSettings s;
+    s.particles = 2000;
+    s.courant = courant;
+    Context scratch(context.options());  // its conservation records stay out of the report
+    const ColdCollapseResult r = cold_collapse(scratch, s, nullptr, true);
+    const ConservationRecord& record = scratch.ledger().back();
+    seconds.push_back(r.seconds);
+    energy.push_back(std::max(record.energy_error, 1e-12));
+    timing.push_back(std::max(std::abs(r.collapse_time - 1), 1e-6));
+  }
+  const double order = log_log_slope(courants, energy);
+  c.checks.push_back(make_check(
+      {"energy_order", "d log(energy error) / d log C_0, global steps", "", order,
+       report::Comparison::at_least, 1.5, 0,
+       "Beeman's scheme is second order (thesis eq. 60): the error must fall at least as "
+       "C_0^1.5 (at second order with a margin for the variable step)",
+       fmt::format("Energy error ~ C_0^{:.2f}.", order), 0, 0.3}));
+  c.checks.push_back(report::not_run(
+      "block_steps", "energy error and wall time with block time steps (thesis §7.2.4)",
+      "block time steps are issue 5's and not yet built"));
+  report::Chart chart = cost_chart("Time steps: accuracy against cost (cold collapse, N = 2000)",
+                                   "error",
+                                   "Each point one Courant number (0.05 left ... 0.4 right): "
+                                   "halving C_0 doubles the cost and cuts the energy error by "
+                                   "four to eight.");
+  chart.series = {points("global steps: energy error", seconds, energy),
+                  points("global steps: |t_c/t_ff - 1|", seconds, timing)};
+  c.charts = {chart, {"Energy error against Courant number", "C_0", "relative energy error",
+                      true, true, {points(fmt::format("global (slope {:.2f})", order), courants,
+                                          energy)},
+                      "The slope is the integrator's order in the step."}};
+  return c;
+}
+
+}  // namespace sphlab::validation
