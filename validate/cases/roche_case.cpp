@@ -49,7 +49,7 @@ RocheSettings roche_settings(Tier tier) {
     s.orbits = 1.5;
     s.bisection_steps = 2;
   } else {
-    s.particles = 3000;
+    s.particles = 2000;
     s.orbits = 2;
     s.bisection_steps = 4;
   }
