@@ -107,9 +107,14 @@ TEST(PolytropeCase, PassesAndFailsWithWeakPressure) {
 }
 
 TEST(ConservationCase, FailsWhenTheRelaxationDragIsLeftOn) {
+  // A relaxed star is at rest, so the drag has nothing to take; a collapse loses its energy.
+  Context good = context_with(Fault::none);
+  cold_collapse_case(good, small_cold_collapse());
+  const report::Case ok = conservation_case(good);
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
   Context broken = context_with(Fault::drag_left_on);
-  polytrope_case(broken, small_polytrope());
-  EXPECT_TRUE(check_failed(conservation_case(broken), "polytrope_equilibrium.n1_N1000.energy"));
+  cold_collapse_case(broken, small_cold_collapse());
+  EXPECT_TRUE(check_failed(conservation_case(broken), "jeans_cold_collapse.N500.energy"));
 }
 
 TEST(JeansCase, PassesAndFailsWithTooSlowASoundSpeed) {
