@@ -167,12 +167,14 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
        "bracket)",
        "", threshold, report::Comparison::at_least, geometric_middle, 0,
        fmt::format("the geometric middle between eq. (63)'s threshold ({:.3f} M_J(virial)) and "
-                   "the virial one (1): above it the simulations agree with the virial form",
+                   "the virial one (1): above it the simulations are nearer the virial form",
                    thesis_ratio),
        fmt::format("The code's threshold lies between {:.3g} and {:.3g} M_J(virial) = {:.3g} "
-                   "and {:.3g} M_J(eq. 63): it agrees with the virial form and not with eq. "
-                   "(63), whose factor 5/2 puts the threshold 2.83 times too low.",
-                   below, above, below / thesis_ratio, above / thesis_ratio),
+                   "and {:.3g} M_J(eq. 63): between the two forms, a factor {:.2f} below the "
+                   "virial one and {:.2f} above eq. (63)'s, so nearer the virial form (5, not "
+                   "5/2) in log M, for this measure (tenfold central density within the run).",
+                   below, above, below / thesis_ratio, above / thesis_ratio, 1 / threshold,
+                   threshold / thesis_ratio),
        clock.seconds(), 0.2});
   threshold_check.plot_data = {points("peak growth", ratios, peaks)};
   c.checks.push_back(std::move(threshold_check));
@@ -188,8 +190,8 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
        line("M_J virial", {1, 1}, {0.5, top}),
        line("threshold measured", {threshold, threshold}, {0.5, top})},
       fmt::format("Each point a sphere (the scan and the bisection); the collapsing ones stop at "
-                  "tenfold. The measured threshold, {:.3g} M_J(virial), sits near the virial "
-                  "Jeans mass, far above eq. (63)'s.",
+                  "tenfold. The measured threshold, {:.3g} M_J(virial), lies between the "
+                  "two forms, nearer the virial Jeans mass in log M.",
                   threshold)};
   c.charts = {growth_chart, threshold_chart};
   return c;
