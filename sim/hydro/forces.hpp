@@ -5,7 +5,7 @@
 #include "sim/core/active_set.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
-#include "sim/kernels/spiky.hpp"
+#include "sim/kernels/kernel_choice.hpp"
 #include "sim/tree/neighbours.hpp"
 
 namespace sphlab::hydro {
@@ -93,6 +93,15 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
     p.velocity_divergence[i] = divergence / self.density;
     p.max_mu[i] = max_mu;
   }
+}
+
+// The same with the gradient kernel chosen at run time (PhysicsConfig's hydro.kernels.gradient).
+inline void compute_hydro_forces(kernels::KernelName gradient_kernel, Particles& p,
+                                 const tree::NeighbourLists& neighbours, const Viscosity& visc,
+                                 const ActiveSet* active = nullptr) {
+  kernels::with_kernel(gradient_kernel, [&]<class Kernel>(Kernel) {
+    compute_hydro_forces<Kernel>(p, neighbours, visc, active);
+  });
 }
 
 }  // namespace sphlab::hydro

@@ -64,14 +64,14 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
     while (sweeps < max_relaxation_sweeps) {
       update_tree(true);
       find_neighbours();
-      hydro::compute_density(gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
       ++sweeps;
       if (smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing).mean < 3e-3) break;
     }
     if (internal_energy_from_eos) {
       update_tree(true);
       find_neighbours();
-      hydro::compute_density(gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
       for (std::size_t i = 0; i < gas_.size(); ++i)
         gas_.internal_energy[i] =
             eos::initial_internal_energy(config_.eos, gas_.density[i], gas_.internal_energy[i]);
@@ -96,10 +96,11 @@ void Simulation::compute_forces(bool adapt_smoothing) {
     if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing, active);
     find_neighbours();
     if (active) refresh_inactive_neighbours();
-    hydro::compute_density(gas_, neighbours_, active);
+    hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, active);
     eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
                   indices);
-    hydro::compute_hydro_forces(gas_, neighbours_, viscosity(), active);
+    hydro::compute_hydro_forces(config_.hydro.kernels.gradient, gas_, neighbours_, viscosity(),
+                                active);
   } else {
     for (const std::uint32_t i : indices) {
       gas_.acceleration[i] = Vec3::Zero();
