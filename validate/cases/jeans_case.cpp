@@ -170,11 +170,14 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
                    "the virial one (1): above it the simulations are nearer the virial form",
                    thesis_ratio),
        fmt::format("The code's threshold lies between {:.3g} and {:.3g} M_J(virial) = {:.3g} "
-                   "and {:.3g} M_J(eq. 63): between the two forms, a factor {:.2f} below the "
-                   "virial one and {:.2f} above eq. (63)'s, so nearer the virial form (5, not "
-                   "5/2) in log M, for this measure (tenfold central density within the run).",
-                   below, above, below / thesis_ratio, above / thesis_ratio, 1 / threshold,
-                   threshold / thesis_ratio),
+                   "and {:.3g} M_J(eq. 63): a factor {:.2f} from the virial one and {:.2f} from "
+                   "eq. (63)'s, so nearer {} in log M, for this measure (tenfold central "
+                   "density within the run).",
+                   below, above, below / thesis_ratio, above / thesis_ratio,
+                   std::max(threshold, 1 / threshold),
+                   std::max(threshold / thesis_ratio, thesis_ratio / threshold),
+                   threshold >= geometric_middle ? "the virial form (5, not 5/2)"
+                                                 : "eq. (63)'s form (5/2, not 5)"),
        clock.seconds(), 0.2});
   threshold_check.plot_data = {points("peak growth", ratios, peaks)};
   c.checks.push_back(std::move(threshold_check));
@@ -190,9 +193,9 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
        line("M_J virial", {1, 1}, {0.5, top}),
        line("threshold measured", {threshold, threshold}, {0.5, top})},
       fmt::format("Each point a sphere (the scan and the bisection); the collapsing ones stop at "
-                  "tenfold. The measured threshold, {:.3g} M_J(virial), lies between the "
-                  "two forms, nearer the virial Jeans mass in log M.",
-                  threshold)};
+                  "tenfold. The measured threshold, {:.3g} M_J(virial), is nearer {} in log M.",
+                  threshold, threshold >= geometric_middle ? "the virial Jeans mass"
+                                                           : "eq. (63)'s Jeans mass")};
   c.charts = {growth_chart, threshold_chart};
   return c;
 }
