@@ -73,7 +73,28 @@ ordered case_json(const Case& c) {
   ordered checks = ordered::array(), charts = ordered::array();
   for (const Check& check : c.checks) checks.push_back(check_json(check));
   for (const Chart& chart : c.charts) charts.push_back(chart_json(chart));
-  return {{"name", c.name}, {"description", c.description}, {"checks", checks}, {"charts", charts}};
+  // The case's verdict for readers that look at cases only (dashboards, the acceptance
+  // scripts): passed when no check failed and at least one ran; checks not run are counted,
+  // never passed.
+  int ran = 0, failed = 0, not_run = 0;
+  double seconds = 0;
+  for (const Check& check : c.checks) {
+    seconds += check.seconds;
+    if (!check.run) {
+      ++not_run;
+      continue;
+    }
+    ++ran;
+    if (!check.passed) ++failed;
+  }
+  return {{"name", c.name},
+          {"description", c.description},
+          {"passed", ran > 0 && failed == 0},
+          {"failed_checks", failed},
+          {"checks_not_run", not_run},
+          {"seconds", seconds},
+          {"checks", checks},
+          {"charts", charts}};
 }
 
 ordered comparison_json(const ReportComparison& comparison) {
