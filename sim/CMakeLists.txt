@@ -26,6 +26,7 @@ add_library(sphlab_sim STATIC
   sinks/formation.cpp
   run/simulation.cpp
   run/diagnostics_csv.cpp
+  run/partial_text_file.cpp
   run/step_log.cpp
   run/runner.cpp
   scene/units.cpp

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
 
+#include "sim/run/partial_text_file.hpp"
 #include "sim/run/simulation.hpp"
 
 namespace sphlab {
@@ -15,16 +15,12 @@ namespace sphlab {
 class DiagnosticsCsv {
  public:
   explicit DiagnosticsCsv(std::filesystem::path path);
-  ~DiagnosticsCsv();
-  DiagnosticsCsv(const DiagnosticsCsv&) = delete;
-  DiagnosticsCsv& operator=(const DiagnosticsCsv&) = delete;
 
   void write(const Diagnostics& d, long steps, std::size_t particles);
-  void commit();
+  void commit() { file_.commit(); }
 
  private:
-  std::filesystem::path path_, temporary_;
-  std::FILE* file_ = nullptr;
+  PartialTextFile file_;
 };
 
 }  // namespace sphlab

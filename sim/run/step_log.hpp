@@ -1,7 +1,8 @@
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
+
+#include "sim/run/partial_text_file.hpp"
 
 namespace sphlab {
 
@@ -13,16 +14,12 @@ namespace sphlab {
 class StepLog {
  public:
   explicit StepLog(std::filesystem::path path);
-  ~StepLog();
-  StepLog(const StepLog&) = delete;
-  StepLog& operator=(const StepLog&) = delete;
 
   void write(long step, double time, double dt, std::size_t active, int bins, double wall_seconds);
-  void commit();
+  void commit() { file_.commit(); }
 
  private:
-  std::filesystem::path path_, temporary_;
-  std::FILE* file_ = nullptr;
+  PartialTextFile file_;
 };
 
 }  // namespace sphlab
