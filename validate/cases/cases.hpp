@@ -32,8 +32,11 @@ struct JeansSettings {
   std::vector<double> mass_ratios = {0.25, 0.5, 2, 4};  // M / M_J (virial form): the checks
   std::vector<double> scan;       // M / M_J for the threshold: its bracket is then bisected
   int bisection_steps = 2;
-  double end_free_fall_times = 2;  // collapse = central density up 10x within this time
-  double collapse_growth = 10;
+  // Collapse = the half-mass radius falls to this fraction of its start (the mean density inside
+  // it up by 1 / fraction^3) within `end_free_fall_times`. Not deeper: inside it the isothermal
+  // core runs away (nothing stops it), and following it costs steps and energy accuracy.
+  double end_free_fall_times = 3;
+  double collapse_radius = 0.7;
 };
 JeansSettings jeans_settings(Tier tier);
 report::Case jeans_case(Context& context, const JeansSettings& settings);

@@ -27,13 +27,20 @@ double sound_speed_for(double mass_ratio) {
   return std::sqrt(unit_G / 5.0 * std::pow(mass_ratio, -2.0 / 3.0));
 }
 
+// The pressureless half-mass shell's time to reach `fraction` of its start, in t_ff: R/R0 =
+// cos^2 beta at t/t_ff = (2/pi)(beta + sin beta cos beta) (analytic/collapse.hpp).
+double free_fall_time_to(double fraction) {
+  const double beta = std::acos(std::sqrt(fraction));
+  return (2 / pi) * (beta + std::sin(beta) * std::cos(beta));
+}
+
 struct JeansRun {
   double mass_ratio = 0;
-  double peak_growth = 0;  // max rho_c(t) / rho_c(0) within the run
+  double smallest_radius = 1;  // min r_50(t) / r_50(0) within the run
   bool collapsed = false;
-  double collapse_time = report::not_a_number;  // t / t_ff at 10x, if it got there
+  double collapse_time = report::not_a_number;  // t / t_ff when r_50 reached the criterion
   double seconds = 0;
-  std::vector<double> t, growth;
+  std::vector<double> t, radius;  // r_50(t) / r_50(0)
 };
 
 JeansRun run_sphere(Context& context, const JeansSettings& settings, double mass_ratio,
@@ -52,14 +59,14 @@ JeansRun run_sphere(Context& context, const JeansSettings& settings, double mass
   const double t_ff = analytic::free_fall_time(mean_density, unit_G);
   JeansRun run;
   run.mass_ratio = mass_ratio;
-  const double start = central_density(sim.gas());
-  const RunResult result = advance(
-      sim, settings.end_free_fall_times * t_ff, 0.02 * t_ff, [&](const Simulation& s) {
-        const double growth = central_density(s.gas()) / start;
+  const double start = lagrangian_radius(sim.gas(), 0.5);
+  const RunResult result =
+      advance(sim, settings.end_free_fall_times * t_ff, 0.02 * t_ff, [&](const Simulation& s) {
+        const double radius = lagrangian_radius(s.gas(), 0.5) / start;
         run.t.push_back(s.time() / t_ff);
-        run.growth.push_back(growth);
-        run.peak_growth = std::max(run.peak_growth, growth);
-        if (growth >= settings.collapse_growth && !run.collapsed) {
+        run.radius.push_back(radius);
+        run.smallest_radius = std::min(run.smallest_radius, radius);
+        if (radius <= settings.collapse_radius && !run.collapsed) {
           run.collapsed = true;
           run.collapse_time = s.time() / t_ff;
         }
@@ -67,11 +74,11 @@ JeansRun run_sphere(Context& context, const JeansSettings& settings, double mass
       });
   run.seconds = clock.seconds();
   if (record)
-    context.record(conservation_record(
-        "jeans_collapse", fmt::format("M{:g}MJ", mass_ratio),
-        fmt::format("isothermal sphere M = {:g} M_J, N = {}, to {:.2f} t_ff", mass_ratio,
-                    settings.particles, sim.time() / t_ff),
-        physics, result, {1, 1, 1}));
+    context.record(
+        conservation_record("jeans_collapse", fmt::format("M{:g}MJ", mass_ratio),
+                            fmt::format("isothermal sphere M = {:g} M_J, N = {}, to {:.2f} t_ff",
+                                        mass_ratio, settings.particles, sim.time() / t_ff),
+                            physics, result, {1, 1, 1}));
   return run;
 }
 
@@ -85,7 +92,7 @@ JeansSettings jeans_settings(Tier tier) {
     s.bisection_steps = 2;
   } else {
     s.particles = 4000;
-    s.scan = {0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0};
+    s.scan = {0.35, 0.75, 1.0, 1.5, 3.0};
     s.bisection_steps = 3;
   }
   return s;
@@ -100,38 +107,56 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
       "that sets M / M_J, M_J the virial Jeans mass (5 c_s^2 / G)^(3/2) (3 / (4 pi rho))^(1/2) "
       "(Carroll & Ostlie §12.2). The thesis's eq. (63) has 5/2 where the virial derivation has 5: "
       "its M_J is 2^(-3/2) = {:.3f} times the virial one, so it predicts collapse from M = {:.3f} "
-      "M_J(virial) on. Collapse: the central density (the innermost 2 % of the mass) grows "
-      "tenfold within {:g} free-fall times t_ff = (3 pi / (32 G rho))^(1/2). A scan of M / M_J "
-      "brackets the threshold the code shows, refined by bisection in log M. Isothermal EOS "
-      "(thesis eq. 36), fmm gravity, poly6/spiky, artificial viscosity alpha = 1, beta = 2.",
-      settings.particles, thesis_ratio, thesis_ratio, settings.end_free_fall_times);
+      "M_J(virial) on. Collapse: the half-mass radius r_50 falls to {:g} of its start (the mean "
+      "density inside it up {:.1f}x) within {:g} free-fall times t_ff = (3 pi / (32 G rho))^(1/2); "
+      "a pressureless sphere gets there at {:.3f} t_ff. Not the central density: a free "
+      "uniform sphere has no pressure gradient inside until the rarefaction from its edge, "
+      "moving in at c_s, arrives, so its centre falls freely until then and rises 40x even at "
+      "0.25 M_J (in the continuum: the wave covers 2 c_s t_ff of Lagrangian radius by t_ff); an "
+      "SPH run resolves that spike the better the more particles it has, so a central-density "
+      "criterion does not converge with N (at 0.5 M_J it gave 4.7x, 7.2x, 11x, 17x at N = 1000 "
+      "... 8000), while r_50 does. A scan of M / M_J brackets the threshold the code shows, "
+      "refined by bisection in log M. Isothermal EOS (thesis eq. 36), fmm gravity, poly6/spiky, "
+      "artificial viscosity alpha = 1, beta = 2.",
+      settings.particles, thesis_ratio, thesis_ratio, settings.collapse_radius,
+      std::pow(settings.collapse_radius, -3), settings.end_free_fall_times,
+      free_fall_time_to(settings.collapse_radius));
 
-  report::Chart growth_chart{"Central density of isothermal spheres", "t / t_ff",
-                             "rho_c / rho_c(0)", false, true, {},
-                             "Spheres above the Jeans mass collapse (central density up tenfold, "
-                             "where the run stops); below it pressure wins and the centre "
-                             "barely compresses before the sphere re-expands."};
+  report::Chart radius_chart{"Half-mass radius of isothermal spheres", "t / t_ff",
+                             "r_50 / r_50(0)", false, true, {},
+                             "Spheres above the Jeans mass collapse (the run stops when the "
+                             "half-mass radius meets the criterion); below it pressure wins and "
+                             "the sphere expands."};
   std::vector<JeansRun> scanned;
   for (const double ratio : settings.mass_ratios) {
     JeansRun run = run_sphere(context, settings, ratio, true);
     const bool above = ratio > 1;
-    growth_chart.series.push_back(line(fmt::format("M = {:g} M_J", ratio), run.t, run.growth));
+    radius_chart.series.push_back(line(fmt::format("M = {:g} M_J", ratio), run.t, run.radius));
     report::Check check = make_check(
         {fmt::format("M{:g}MJ_{}", ratio, above ? "collapses" : "does_not_collapse"),
-         fmt::format("peak central-density growth within {:g} t_ff, M = {:g} M_J(virial)",
+         fmt::format("smallest r_50 / r_50(0) within {:g} t_ff, M = {:g} M_J(virial)",
                      settings.end_free_fall_times, ratio),
-         "", run.peak_growth, above ? report::Comparison::at_least : report::Comparison::at_most,
-         settings.collapse_growth, 0,
-         above ? "collapse by the case's criterion: a tenfold rise of the central density (the "
-                 "core radius halved) within the time"
-               : "no collapse: the centre must not rise tenfold (a bounce compresses it by a "
-                 "factor of a few at most)",
-         fmt::format("{} (peak {:.3g}x{}).", run.collapsed ? "collapsed" : "did not collapse",
-                     run.peak_growth,
-                     run.collapsed ? fmt::format(", tenfold at {:.2f} t_ff", run.collapse_time)
+         "", run.smallest_radius,
+         above ? report::Comparison::at_most : report::Comparison::at_least,
+         settings.collapse_radius, 0,
+         above ? fmt::format("collapse by the case's criterion: the half-mass radius down to "
+                             "{:g} of its start (the mean density inside it up {:.1f}x) within "
+                             "the time",
+                             settings.collapse_radius, std::pow(settings.collapse_radius, -3))
+               : fmt::format("no collapse: the half-mass radius must stay above {:g} of its "
+                             "start (below the Jeans mass it shrinks by ten per cent at most "
+                             "before the sphere expands; above, once it passes 0.9 it goes on "
+                             "to collapse)",
+                             settings.collapse_radius),
+         fmt::format("{} (smallest r_50 {:.3g} of the start{}).",
+                     run.collapsed ? "collapsed" : "did not collapse", run.smallest_radius,
+                     run.collapsed ? fmt::format(", {:g} of it at {:.2f} t_ff; without "
+                                                 "pressure {:.3f} t_ff",
+                                                 settings.collapse_radius, run.collapse_time,
+                                                 free_fall_time_to(settings.collapse_radius))
                                    : ""),
          run.seconds, 0.2});
-    check.plot_data = {line("growth", run.t, run.growth)};
+    check.plot_data = {line("r_50", run.t, run.radius)};
     c.checks.push_back(std::move(check));
     scanned.push_back(std::move(run));
   }
@@ -155,48 +180,57 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
   const double threshold = std::sqrt(below * above);
   std::sort(scanned.begin(), scanned.end(),
             [](const JeansRun& a, const JeansRun& b) { return a.mass_ratio < b.mass_ratio; });
-  std::vector<double> ratios, peaks;
+  std::vector<double> ratios, smallest;
   for (const JeansRun& run : scanned) {
     ratios.push_back(run.mass_ratio);
-    peaks.push_back(run.peak_growth);
+    smallest.push_back(run.smallest_radius);
   }
   const double geometric_middle = std::sqrt(thesis_ratio);  // halfway in log between the forms
   report::Check threshold_check = make_check(
       {"threshold",
        "M / M_J(virial) at which the spheres start to collapse (geometric middle of the final "
        "bracket)",
-       "", threshold, report::Comparison::at_least, geometric_middle, 0,
-       fmt::format("the geometric middle between eq. (63)'s threshold ({:.3f} M_J(virial)) and "
-                   "the virial one (1): above it the simulations are nearer the virial form",
+       "", threshold, report::Comparison::within, 0.5 * (1 + thesis_ratio),
+       0.5 * (1 - thesis_ratio),
+       fmt::format("between the two estimates, eq. (63)'s ({:.3f} M_J(virial)) and the virial "
+                   "one (1), which differ only in weighing the thermal energy K or 2K against "
+                   "|W| and both assume the sphere stays uniform; the threshold scales as "
+                   "(c_s^2 / G)^(3/2), so a pressure or gravity wrong by a factor moves it out "
+                   "(sound speed halved: 8x)",
                    thesis_ratio),
        fmt::format("The code's threshold lies between {:.3g} and {:.3g} M_J(virial) = {:.3g} "
                    "and {:.3g} M_J(eq. 63): a factor {:.2f} from the virial one and {:.2f} from "
-                   "eq. (63)'s, so nearer {} in log M, for this measure (tenfold central "
-                   "density within the run).",
+                   "eq. (63)'s, so nearer {} in log M, for this measure (r_50 down to "
+                   "the criterion within the run).",
                    below, above, below / thesis_ratio, above / thesis_ratio,
                    std::max(threshold, 1 / threshold),
                    std::max(threshold / thesis_ratio, thesis_ratio / threshold),
                    threshold >= geometric_middle ? "the virial form (5, not 5/2)"
                                                  : "eq. (63)'s form (5/2, not 5)"),
        clock.seconds(), 0.2});
-  threshold_check.plot_data = {points("peak growth", ratios, peaks)};
+  threshold_check.plot_data = {points("smallest r_50", ratios, smallest)};
   c.checks.push_back(std::move(threshold_check));
 
-  const double top = *std::max_element(peaks.begin(), peaks.end()) * 1.5;
+  const double bottom = *std::min_element(smallest.begin(), smallest.end()) * 0.7, top = 1.5;
   report::Chart threshold_chart{
-      "Collapse against mass", "M / M_J(virial)", "peak rho_c / rho_c(0) within the run",
-      true, true,
-      {points("simulations", ratios, peaks),
-       line("collapse criterion (10x)", {ratios.front() * 0.8, ratios.back() * 1.2},
-            {settings.collapse_growth, settings.collapse_growth}),
-       line("M_J eq. (63)", {thesis_ratio, thesis_ratio}, {0.5, top}),
-       line("M_J virial", {1, 1}, {0.5, top}),
-       line("threshold measured", {threshold, threshold}, {0.5, top})},
-      fmt::format("Each point a sphere (the scan and the bisection); the collapsing ones stop at "
-                  "tenfold. The measured threshold, {:.3g} M_J(virial), is nearer {} in log M.",
-                  threshold, threshold >= geometric_middle ? "the virial Jeans mass"
-                                                           : "eq. (63)'s Jeans mass")};
-  c.charts = {growth_chart, threshold_chart};
+      "Collapse against mass",
+      "M / M_J(virial)",
+      "smallest r_50 / r_50(0) within the run",
+      true,
+      true,
+      {points("simulations", ratios, smallest),
+       line("collapse criterion", {ratios.front() * 0.8, ratios.back() * 1.2},
+            {settings.collapse_radius, settings.collapse_radius}),
+       line("M_J eq. (63)", {thesis_ratio, thesis_ratio}, {bottom, top}),
+       line("M_J virial", {1, 1}, {bottom, top}),
+       line("threshold measured", {threshold, threshold}, {bottom, top})},
+      fmt::format(
+          "Each point a sphere (the scan and the bisection); the collapsing ones stop "
+          "at the criterion. The measured threshold, {:.3g} M_J(virial), is nearer {} in "
+          "log M.",
+          threshold,
+          threshold >= geometric_middle ? "the virial Jeans mass" : "eq. (63)'s Jeans mass")};
+  c.charts = {radius_chart, threshold_chart};
   return c;
 }
 

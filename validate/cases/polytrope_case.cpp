@@ -64,7 +64,9 @@ PolytropeSettings polytrope_settings(Tier tier) {
   if (tier == Tier::quick)
     s.stars = {{1.0, 1000}, {1.5, 1000}, {3.0, 1000}};
   else
-    s.stars = {{1.0, 10000}, {1.5, 3000}, {3.0, 3000}};
+    // n = 1.5 at 1e4 too: at N = 3000 its held star wanders by 1 % in r_90 over 20 t_dyn (with
+    // either kernel pair, and relaxed to E_kin/|E_pot| < 1e-5 as well), at 1e4 by 0.1 %.
+    s.stars = {{1.0, 10000}, {1.5, 10000}, {3.0, 3000}};
   return s;
 }
 
@@ -152,16 +154,18 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
     error_check.plot_data = {points("SPH", binned.radius, sph_rho)};
     c.checks.push_back(std::move(error_check));
     // A relaxed star keeps residual velocities of ~1 % of the virial speed (E_kin/|E_pot| <
-    // 1e-4), which move its shells by a fraction of a per cent while the fundamental mode rings
-    // down; a real drift (an energy leak, an unstable equilibrium) runs away over 20 t_dyn.
+    // 1e-4) and its particles, placed on a stretched lattice, go on rearranging: both move its
+    // shells by a fraction of a per cent (n = 1.5: 1 % at N = 3000, 0.1 % at 1e4, whichever
+    // kernel pair); a real drift (an energy leak, an unstable equilibrium) runs away.
     c.checks.push_back(make_check(
         {label + "_radius_drift",
          fmt::format("|r_90 (last 2 t_dyn) / r_90 (first 2 t_dyn) - 1| over {:g} t_dyn, n = {:g}",
                      end, run.index),
          "", radius_drift, report::Comparison::at_most, 0.01, 0,
          "residual velocities of the relaxed star (E_kin/|E_pot| < 1e-4, ~1 % of the virial "
-         "speed) move shells by a fraction of a per cent; a drift of 1 % over 20 t_dyn is a leak "
-         "or an instability",
+         "speed) and the rearranging of its lattice move shells by a fraction of a per cent at "
+         "N >= 1e4 (n = 1.5: 0.1 %; at N = 3000 1 %, so the full run uses 1e4); a drift of 1 % "
+         "over 20 t_dyn is a leak or an instability",
          "", 0, 0.5}));
     c.checks.push_back(make_check(
         {label + "_central_density_drift",

@@ -252,44 +252,88 @@ report::Case speed_accuracy_time_steps(Context& context) {
   report::Case c;
   c.name = "speed_accuracy_time_steps";
   c.description =
-      "Global time steps (the thesis's §7.2 limiters scaled by the Courant number C_0) on the "
-      "cold collapse (N = 2000, direct gravity): the energy error and the collapse-time error "
-      "against wall time for C_0 = 0.05 ... 0.4, and the order of the energy error in C_0. "
-      "Block (individual) time steps, thesis §7.2.4, are issue 5's and not on this branch: "
-      "listed as not run.";
-  std::vector<double> courants = {0.05, 0.1, 0.15, 0.2, 0.3, 0.4}, seconds, energy, timing;
-  for (const double courant : courants) {
-    ColdCollapseSettings s;
-    s.particles = 2000;
-    s.courant = courant;
-    Context scratch(context.options());  // its conservation records stay out of the report
-    const ColdCollapseResult r = cold_collapse(scratch, s, nullptr, true);
-    const ConservationRecord& record = scratch.ledger().back();
-    seconds.push_back(r.seconds);
-    energy.push_back(std::max(record.energy_error, 1e-12));
-    timing.push_back(std::max(std::abs(r.collapse_time - 1), 1e-6));
-  }
-  const double order = log_log_slope(courants, energy);
+      "The cold collapse (N = 2000, direct gravity) with each integrator: Beeman with global "
+      "steps (thesis eq. 60), kick-drift-kick leapfrog with global steps, and leapfrog with "
+      "block (individual, power-of-two) steps and the Saitoh-Makino limiter (thesis §7.2.4), "
+      "each at Courant numbers C_0 = 0.05 ... 0.4: the energy error and the collapse-time error "
+      "against wall time, and the order of the energy error in C_0. A uniform sphere falls "
+      "together, its particles' step limits differ little, and the blocks save little here: "
+      "the case checks that they keep leapfrog's order and accuracy (the giant impact and the "
+      "star-forming collapse, sim/timestep/README.md, are where they pay).";
+  struct Measured {
+    std::vector<double> courants, seconds, energy, timing;
+  };
+  auto measure = [&](const Integrator& integrator, const std::vector<double>& courants) {
+    Measured m;
+    for (const double courant : courants) {
+      ColdCollapseSettings s;
+      s.particles = 2000;
+      s.courant = courant;
+      PhysicsConfig physics;
+      physics.hydro.enabled = false;
+      physics.gravity.G = unit_G;
+      physics.gravity.method = gravity::DirectSettings{};
+      physics.gravity.softening = s.softening;
+      physics.timestep.courant = courant;
+      physics.integrator = integrator;
+      Context scratch(context.options());  // its conservation records stay out of the report
+      const ColdCollapseResult r = cold_collapse(scratch, s, &physics, true);
+      const ConservationRecord& record = scratch.ledger().back();
+      m.courants.push_back(courant);
+      m.seconds.push_back(r.seconds);
+      m.energy.push_back(std::max(record.energy_error, 1e-12));
+      m.timing.push_back(std::max(std::abs(r.collapse_time - 1), 1e-6));
+    }
+    return m;
+  };
+  const Measured beeman = measure(BeemanIntegrator{}, {0.05, 0.1, 0.15, 0.2, 0.3, 0.4});
+  const Measured leapfrog = measure(LeapfrogIntegrator{false}, {0.05, 0.1, 0.2, 0.4});
+  const Measured block = measure(LeapfrogIntegrator{true}, {0.05, 0.1, 0.2, 0.4});
+  const double order = log_log_slope(beeman.courants, beeman.energy);
+  const double block_order = log_log_slope(block.courants, block.energy);
   c.checks.push_back(make_check(
-      {"energy_order", "d log(energy error) / d log C_0, global steps", "", order,
+      {"energy_order", "d log(energy error) / d log C_0, Beeman, global steps", "", order,
        report::Comparison::at_least, 1.5, 0,
        "Beeman's scheme is second order (thesis eq. 60): the error must fall at least as "
        "C_0^1.5 (at second order with a margin for the variable step)",
        fmt::format("Energy error ~ C_0^{:.2f}.", order), 0, 0.3}));
-  c.checks.push_back(report::not_run(
-      "block_steps", "energy error and wall time with block time steps (thesis §7.2.4)",
-      "block time steps are issue 5's and not yet built"));
-  report::Chart chart = cost_chart("Time steps: accuracy against cost (cold collapse, N = 2000)",
-                                   "error",
-                                   "Each point one Courant number (0.05 left ... 0.4 right): "
-                                   "halving C_0 doubles the cost and cuts the energy error by "
-                                   "four to eight.");
-  chart.series = {points("global steps: energy error", seconds, energy),
-                  points("global steps: |t_c/t_ff - 1|", seconds, timing)};
-  c.charts = {chart, {"Energy error against Courant number", "C_0", "relative energy error",
-                      true, true, {points(fmt::format("global (slope {:.2f})", order), courants,
-                                          energy)},
-                      "The slope is the integrator's order in the step."}};
+  // Side by side at C_0 = 0.2: what the blocks cost and save against global leapfrog.
+  const std::size_t at = 2;
+  c.checks.push_back(make_check(
+      {"block_steps_energy_order", "d log(energy error) / d log C_0, leapfrog with block steps", "",
+       block_order, report::Comparison::at_least, 1.5, 0,
+       "kick-drift-kick leapfrog is second order, and a block scheme that synchronises its "
+       "kicks keeps that order (each bin is a leapfrog of its own step); a particle kicked with "
+       "a stale partner or a missed wake-up shows as first order",
+       fmt::format("Energy error ~ C_0^{:.2f}; at C_0 = 0.2 the blocks take {:.2f} of global "
+                   "leapfrog's wall time at {:.2g} of its energy error.",
+                   block_order, block.seconds[at] / leapfrog.seconds[at],
+                   block.energy[at] / leapfrog.energy[at]),
+       0, 0.3}));
+  report::Chart chart =
+      cost_chart("Time steps: accuracy against cost (cold collapse, N = 2000)", "error",
+                 "Each point one Courant number (0.05 left ... 0.4 right): "
+                 "halving C_0 doubles the cost and cuts the energy error by "
+                 "four to eight, whichever integrator.");
+  chart.series = {points("Beeman global: energy error", beeman.seconds, beeman.energy),
+                  points("leapfrog global: energy error", leapfrog.seconds, leapfrog.energy),
+                  points("leapfrog block: energy error", block.seconds, block.energy),
+                  points("Beeman global: |t_c/t_ff - 1|", beeman.seconds, beeman.timing),
+                  points("leapfrog block: |t_c/t_ff - 1|", block.seconds, block.timing)};
+  const double leapfrog_order = log_log_slope(leapfrog.courants, leapfrog.energy);
+  c.charts = {
+      chart,
+      {"Energy error against Courant number",
+       "C_0",
+       "relative energy error",
+       true,
+       true,
+       {points(fmt::format("Beeman global (slope {:.2f})", order), beeman.courants, beeman.energy),
+        points(fmt::format("leapfrog global (slope {:.2f})", leapfrog_order), leapfrog.courants,
+               leapfrog.energy),
+        points(fmt::format("leapfrog block (slope {:.2f})", block_order), block.courants,
+               block.energy)},
+       "The slope is the integrator's order in the step."}};
   return c;
 }
 
