@@ -34,6 +34,7 @@ struct Marker {
   std::array<double, 3> position{};
   double radius = 0;  // metres; drawn at least a few pixels wide
   std::array<float, 3> colour{1, 1, 1};
+  bool glow = false;  // a star: a bright core in a soft halo, not a solid disc
 };
 
 // A circle in the world, drawn dashed over the picture (e.g. a planet's Roche limit).

@@ -25,7 +25,7 @@ namespace {
 // Markers stand for bodies that must stay visible however far away they are.
 constexpr float kMinMarkerRadiusPx = 4.0f;
 // Per marker: x, y, z, radius, r, g, b.
-constexpr int kMarkerFloats = 7;
+constexpr int kMarkerFloats = 8;
 // Trails are clipped this fraction of the target's distance in front of the camera.
 constexpr double kTrailNearFraction = 1e-3;
 
@@ -140,7 +140,8 @@ GpuObjects::GpuObjects() {
   float_attribute(0, 3, kMarkerFloats, 0);
   float_attribute(1, 1, kMarkerFloats, 3);
   float_attribute(2, 3, kMarkerFloats, 4);
-  for (GLuint index = 0; index < 3; ++index) glVertexAttribDivisor(index, 1);
+  float_attribute(3, 1, kMarkerFloats, 7);
+  for (GLuint index = 0; index < 4; ++index) glVertexAttribDivisor(index, 1);
   glBindVertexArray(0);
 
   // No depth test: trails and markers are drawn in order over the tone-mapped picture.
@@ -210,6 +211,7 @@ void draw_markers(GpuObjects& gpu, const FrameView& frame, const CameraProjectio
     for (const double x : marker.position) staging.push_back(static_cast<float>(x));
     staging.push_back(static_cast<float>(marker.radius));
     staging.insert(staging.end(), marker.colour.begin(), marker.colour.end());
+    staging.push_back(marker.glow ? 1.0f : 0.0f);
   }
   glBindBuffer(GL_ARRAY_BUFFER, gpu.marker_buffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(staging.size() * sizeof(float)),

@@ -192,6 +192,7 @@ inline constexpr const char* kMarkerVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_centre;
 layout(location = 1) in float a_radius;
 layout(location = 2) in vec3 a_colour;
+layout(location = 3) in float a_glow;
 
 uniform mat4 u_view;
 uniform float u_focal;
@@ -203,20 +204,23 @@ uniform vec2 u_viewport_px;
 out vec2 v_offset_px;
 out float v_radius_px;
 out vec3 v_colour;
+out float v_glow;
 
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;
   vec4 eye = u_view * vec4(a_centre, 1.0);
   float depth = -eye.z;
   v_colour = a_colour;
+  v_glow = a_glow;
   if (depth <= 0.0) {
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
     v_offset_px = vec2(0.0);
     v_radius_px = 0.0;
     return;
   }
-  v_radius_px = max(a_radius * u_focal_px / depth, u_min_radius_px);
-  v_offset_px = corner * (v_radius_px + 1.0);
+  v_radius_px = max(a_radius * u_focal_px / depth, u_min_radius_px * (1.0 + 0.5 * a_glow));
+  // A star's halo reaches four core radii.
+  v_offset_px = corner * (v_radius_px * (1.0 + 3.0 * a_glow) + 1.0);
   vec2 centre_ndc = vec2(eye.x * u_focal / u_aspect, eye.y * u_focal) / depth;
   gl_Position = vec4(centre_ndc + v_offset_px * 2.0 / u_viewport_px, 0.0, 1.0);
 }
@@ -227,10 +231,20 @@ inline constexpr const char* kMarkerFragment = R"(#version 330 core
 in vec2 v_offset_px;
 in float v_radius_px;
 in vec3 v_colour;
+in float v_glow;
 out vec4 o_colour;
 
 void main() {
-  float coverage = clamp(v_radius_px + 0.5 - length(v_offset_px), 0.0, 1.0);
+  float r = length(v_offset_px);
+  float coverage = clamp(v_radius_px + 0.5 - r, 0.0, 1.0);
+  if (v_glow > 0.5) {
+    // A white-hot core in a halo of the colour, falling off as a Gaussian of one core radius.
+    float halo = 0.8 * exp(-pow(max(r - v_radius_px, 0.0) / v_radius_px, 2.0));
+    float alpha = max(coverage, halo);
+    if (alpha <= 0.004) discard;
+    o_colour = vec4(mix(v_colour, vec3(1.0), coverage), alpha);
+    return;
+  }
   if (coverage <= 0.0) discard;
   o_colour = vec4(v_colour, coverage);
 }

@@ -84,7 +84,7 @@ AccretionResult form_sinks(Particles& gas, std::vector<PointMass>& points,
         "sink {}",
         std::count_if(points.begin(), points.end(), [](const PointMass& p) { return p.sink; }) + 1);
     sink.position = gas.position[c];
-    sink.radius = settings.accretion_radius;  // drawn as its accretion sphere
+    sink.radius = 0;  // a star's radius is far below the resolution: drawn as a point
     sink.accretion_radius = settings.accretion_radius;
     sink.softening = settings.softening;
     sink.sink = true;

@@ -363,6 +363,31 @@ TEST(ParticleRenderer, DistantMarkerStaysAtLeastFourPixelsInRadius) {
   EXPECT_NEAR(std::sqrt(disc.area_px / std::numbers::pi), 4.0, 0.5);
 }
 
+TEST(ParticleRenderer, StarMarkerIsAWhiteCoreInAFadingHalo) {
+  ParticleRenderer renderer(kSize, kSize);
+  RenderSettings settings = small_settings();
+  settings.background = {0, 0, 0};
+  FrameView frame;
+  Marker star{{0, 0, 0}, 0, {0, 0, 1}};
+  star.glow = true;
+  frame.markers.push_back(star);
+  const Image image = renderer.draw(frame, settings);
+  auto blue = [&](int x, int y) { return image.rgba[4 * (y * image.width + x) + 2]; };
+  auto red = [&](int x, int y) { return image.rgba[4 * (y * image.width + x)]; };
+  const int c = kSize / 2;
+  // The core (six pixels: 1.5 times a plain marker's least radius) is white, not the colour.
+  EXPECT_GE(red(c, c), 250);
+  EXPECT_GE(blue(c, c), 250);
+  // The halo is the colour, fading outwards as 0.8 exp(-((r - 6) / 6)^2), r from the centre
+  // (a pixel corner) to the pixel's centre; nothing past four core radii. Within 2 of 255 for
+  // the 8-bit rounding and llvmpipe's interpolation.
+  EXPECT_LT(red(c + 12, c), 10);
+  const double r = std::hypot(12.5, 0.5);
+  EXPECT_NEAR(blue(c + 12, c), 255 * 0.8 * std::exp(-std::pow((r - 6) / 6, 2)), 2);
+  EXPECT_GT(blue(c + 12, c), blue(c + 18, c));
+  EXPECT_EQ(blue(c + 26, c), 0);
+}
+
 TEST(ParticleRenderer, MarkerIsDrawnOverParticles) {
   ParticleRenderer renderer(kSize, kSize);
   RenderSettings settings = small_settings();
