@@ -148,10 +148,8 @@ render::FrameView FrameViews::view(const Simulation& sim) {
     const auto& colour = point.sink ? star_colour
                          : point.body < scene_.bodies.size() ? scene_.bodies[point.body].colour
                                                              : std::array<float, 3>{1, 1, 1};
-    // A sink's size is its accretion sphere, a numerical device: it is drawn as a point of
-    // light a few pixels across, not as a disc that hides the gas around it.
-    frame.markers.push_back(
-        {to_array(point.position), point.sink ? 0.0 : point.radius, colour, point.sink});
+    // A sink (radius 0, sim/sinks/formation.cpp) is drawn as a point of light with a halo.
+    frame.markers.push_back({to_array(point.position), point.radius, colour, point.sink});
     if (point.name == scene_.render.roche_planet) planet = &point;
   }
   // The fluid Roche limit of the moon around the planet, about the planet's current centre.

@@ -233,6 +233,17 @@ TEST(HomologousCollapse, InvertsTheParametricSolution) {
   }
 }
 
+TEST(HomologousCollapse, TimeOfARadiusInvertsTheRadiusOfATime) {
+  // Round trip through the Brent solver (1e-14 relative in gamma); the ends exactly.
+  for (double tau = 0.05; tau < 1; tau += 0.05)
+    EXPECT_NEAR(collapse_time_fraction(collapse_radius_fraction(tau)), tau, 1e-10) << tau;
+  EXPECT_EQ(collapse_time_fraction(1), 0);
+  EXPECT_NEAR(collapse_time_fraction(0), 1, 1e-15);
+  // Half the radius at 0.818 t_ff (beta = pi/4: (2/pi)(pi/4 + 1/2)).
+  EXPECT_NEAR(collapse_time_fraction(0.5), 0.5 + 1 / pi, 1e-15);
+  EXPECT_THROW(collapse_time_fraction(1 + 1e-9), std::domain_error);
+}
+
 TEST(HomologousCollapse, MatchesSmallTimeExpansion) {
   // With s = (pi/4) t/t_ff, inverting t/t_ff = (2/pi)(beta + sin beta cos beta) in series gives
   // beta = s + s^3/3 + 4 s^5/15 and R/R0 = cos^2 beta = 1 - s^2 - s^4/3 - 11 s^6/45 + O(s^8); the

@@ -57,6 +57,13 @@ double collapse_radius_fraction(double tau) {
   return s * s;
 }
 
+double collapse_time_fraction(double radius_fraction) {
+  if (!(radius_fraction >= 0 && radius_fraction <= 1))
+    throw std::domain_error("homologous collapse: R / R0 must lie in [0, 1]");
+  const double beta = std::acos(std::sqrt(radius_fraction));
+  return (2 / pi) * (beta + std::sin(beta) * std::cos(beta));
+}
+
 double collapse_velocity_fraction(double tau) {
   require_time_fraction(tau);
   if (tau == 0) return 0;  // exactly at rest, where cot(pi/2) would leave round-off

@@ -17,5 +17,8 @@ double free_fall_time(double density, double G);
 double collapse_radius_fraction(double tau);
 // (dR/dt) t_ff / R0 = -(pi / 2) tan beta: zero at the start, -infinity at tau = 1.
 double collapse_velocity_fraction(double tau);
+// The inverse of collapse_radius_fraction: t / t_ff at which a shell is at R / R0 = fraction
+// (in [0, 1]), from the parametric time with cos beta = fraction^(1/2).
+double collapse_time_fraction(double radius_fraction);
 
 }  // namespace sphlab::analytic

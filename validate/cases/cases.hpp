@@ -59,6 +59,9 @@ struct ColdCollapseResult {
   double seconds = 0;
   std::vector<double> t, r10, r50, r90;  // t / t_ff and Lagrangian radii / their start
 };
+// The physics of a cold collapse: hydro off, direct gravity with the settings' softening and
+// Courant number, G = 1; the studies vary the gravity method or the integrator from it.
+PhysicsConfig cold_collapse_physics(const ColdCollapseSettings& settings);
 ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& settings,
                                  const PhysicsConfig* physics_override = nullptr,
                                  bool record = true);

@@ -52,16 +52,22 @@ ColdCollapseSettings cold_collapse_settings(Tier tier) {
   return s;
 }
 
-ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& settings,
-                                 const PhysicsConfig* physics_override, bool record) {
-  const Stopwatch clock;
+PhysicsConfig cold_collapse_physics(const ColdCollapseSettings& settings) {
   PhysicsConfig physics;
   physics.hydro.enabled = false;
-  physics.gravity.G = context.fault() == Fault::strong_gravity ? 1.2 * unit_G : unit_G;
+  physics.gravity.G = unit_G;
   physics.gravity.method = gravity::DirectSettings{};
   physics.gravity.softening = settings.softening;
   physics.timestep.courant = settings.courant;
-  if (physics_override) physics = *physics_override;
+  return physics;
+}
+
+ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& settings,
+                                 const PhysicsConfig* physics_override, bool record) {
+  const Stopwatch clock;
+  PhysicsConfig physics = physics_override ? *physics_override : cold_collapse_physics(settings);
+  if (!physics_override && context.fault() == Fault::strong_gravity)
+    physics.gravity.G = 1.2 * unit_G;
   physics = run_physics(physics, context.fault());
 
   Simulation sim(physics, uniform_sphere(settings.particles), {});

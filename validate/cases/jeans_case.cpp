@@ -27,13 +27,6 @@ double sound_speed_for(double mass_ratio) {
   return std::sqrt(unit_G / 5.0 * std::pow(mass_ratio, -2.0 / 3.0));
 }
 
-// The pressureless half-mass shell's time to reach `fraction` of its start, in t_ff: R/R0 =
-// cos^2 beta at t/t_ff = (2/pi)(beta + sin beta cos beta) (analytic/collapse.hpp).
-double free_fall_time_to(double fraction) {
-  const double beta = std::acos(std::sqrt(fraction));
-  return (2 / pi) * (beta + std::sin(beta) * std::cos(beta));
-}
-
 struct JeansRun {
   double mass_ratio = 0;
   double smallest_radius = 1;  // min r_50(t) / r_50(0) within the run
@@ -120,7 +113,7 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
       "artificial viscosity alpha = 1, beta = 2.",
       settings.particles, thesis_ratio, thesis_ratio, settings.collapse_radius,
       std::pow(settings.collapse_radius, -3), settings.end_free_fall_times,
-      free_fall_time_to(settings.collapse_radius));
+      analytic::collapse_time_fraction(settings.collapse_radius));
 
   report::Chart radius_chart{"Half-mass radius of isothermal spheres", "t / t_ff",
                              "r_50 / r_50(0)", false, true, {},
@@ -153,7 +146,7 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
                      run.collapsed ? fmt::format(", {:g} of it at {:.2f} t_ff; without "
                                                  "pressure {:.3f} t_ff",
                                                  settings.collapse_radius, run.collapse_time,
-                                                 free_fall_time_to(settings.collapse_radius))
+                                                 analytic::collapse_time_fraction(settings.collapse_radius))
                                    : ""),
          run.seconds, 0.2});
     check.plot_data = {line("r_50", run.t, run.radius)};

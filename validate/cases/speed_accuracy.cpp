@@ -114,12 +114,8 @@ report::Case speed_accuracy_jeans(Context& context) {
   for (const auto& [label, method] : methods) {
     ColdCollapseSettings s;
     s.particles = 4000;
-    PhysicsConfig physics;
-    physics.hydro.enabled = false;
-    physics.gravity.G = unit_G;
+    PhysicsConfig physics = cold_collapse_physics(s);
     physics.gravity.method = method;
-    physics.gravity.softening = s.softening;
-    physics.timestep.courant = s.courant;
     const ColdCollapseResult r = cold_collapse(context, s, &physics, false);
     by_time.series.push_back(points(label, {r.seconds}, {std::abs(r.collapse_time - 1)}));
     worst = std::max(worst, std::abs(r.collapse_time - 1));
@@ -269,12 +265,7 @@ report::Case speed_accuracy_time_steps(Context& context) {
       ColdCollapseSettings s;
       s.particles = 2000;
       s.courant = courant;
-      PhysicsConfig physics;
-      physics.hydro.enabled = false;
-      physics.gravity.G = unit_G;
-      physics.gravity.method = gravity::DirectSettings{};
-      physics.gravity.softening = s.softening;
-      physics.timestep.courant = courant;
+      PhysicsConfig physics = cold_collapse_physics(s);
       physics.integrator = integrator;
       Context scratch(context.options());  // its conservation records stay out of the report
       const ColdCollapseResult r = cold_collapse(scratch, s, &physics, true);
