@@ -296,7 +296,7 @@ void add_gravity_bench(CLI::App& bench) {
   cmd->add_option("--method", o->method, "direct, barnes-hut or fmm")
       ->check(CLI::IsMember({"direct", "barnes-hut", "fmm"}));
   cmd->add_option("--theta", o->theta,
-                  "Opening angle (barnes-hut, default 0.5) or accuracy parameter (fmm, default 0.35)");
+                  "Opening angle (barnes-hut, default 0.5) or accuracy parameter (fmm, default 0.34)");
   cmd->add_flag("--monopole", o->monopole, "Barnes-Hut without quadrupole moments");
   cmd->add_option("--distribution", o->distribution, "plummer, uniform or impact")
       ->check(CLI::IsMember({"plummer", "uniform", "impact"}));

@@ -43,7 +43,7 @@ double opening_angle(double theta0, double mass_fraction) {
   const auto f = [](double t) { return t * t * t * t * t / ((1 - t) * (1 - t)); };
   const double target = f(theta0) * std::cbrt(1.0 / std::max(mass_fraction, 1e-300));
   double lo = 0, hi = 1;
-  for (int it = 0; it < 50; ++it) {
+  for (int it = 0; it < 36; ++it) {  // to 1.5e-11: far finer than a criterion needs
     const double mid = 0.5 * (lo + hi);
     (f(mid) < target ? lo : hi) = mid;
   }
@@ -57,19 +57,84 @@ double opening_angle(double theta0, double mass_fraction) {
 // two Newton steps, y <- y (3/2 - r^2 y^2 / 2), to full double precision: far cheaper than a
 // square root and a division. Without AVX-512 the compiler's vector sqrt and divide are used.
 #if defined(__AVX512F__)
-double horizontal_sum(__m512d v) {
-  alignas(64) double lanes[8];
-  _mm512_store_pd(lanes, v);
-  return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+// The lane sums of four vectors at once, as (sum a, sum b, sum c, sum d): halves added, then
+// pairs, in a few shuffles instead of four spills and 28 scalar additions. (The masked
+// extracts: GCC 12 warns about the unmasked ones.)
+inline __m256d lane_sums4(__m512d a, __m512d b, __m512d c, __m512d d) {
+  const __m256d a4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, a, 0), _mm512_maskz_extractf64x4_pd(0xf, a, 1));
+  const __m256d b4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, b, 0), _mm512_maskz_extractf64x4_pd(0xf, b, 1));
+  const __m256d c4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, c, 0), _mm512_maskz_extractf64x4_pd(0xf, c, 1));
+  const __m256d d4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, d, 0), _mm512_maskz_extractf64x4_pd(0xf, d, 1));
+  const __m256d ab = _mm256_hadd_pd(a4, b4);  // a0+a1, b0+b1, a2+a3, b2+b3
+  const __m256d cd = _mm256_hadd_pd(c4, d4);
+  return _mm256_add_pd(_mm256_permute2f128_pd(ab, cd, 0x20), _mm256_permute2f128_pd(ab, cd, 0x31));
 }
 
+// Particles i of A against a run of B: two of them at a time, so that each load and store of
+// B's coordinates and sums serves two pairs.
 void pair_block(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                 const double* __restrict m, std::size_t a0, std::size_t a1, std::size_t b0,
                 std::size_t b1, double eps2, double* __restrict ax, double* __restrict ay,
                 double* __restrict az, double* __restrict phi) {
   const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
   const __m512d soft = _mm512_set1_pd(eps2);
-  for (std::size_t i = a0; i < a1; ++i) {
+  const auto inverse_distance = [&](__m512d r2) {
+    const __m512d h = _mm512_mul_pd(half, r2);
+    __m512d inv = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
+    inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
+    return _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
+  };
+  const auto add_sums = [&](std::size_t i, __m256d s) {
+    alignas(32) double lanes[4];
+    _mm256_store_pd(lanes, s);
+    ax[i] += lanes[0];
+    ay[i] += lanes[1];
+    az[i] += lanes[2];
+    phi[i] -= lanes[3];
+  };
+  std::size_t i = a0;
+  for (; i + 1 < a1; i += 2) {
+    const __m512d xi = _mm512_set1_pd(x[i]), yi = _mm512_set1_pd(y[i]), zi = _mm512_set1_pd(z[i]);
+    const __m512d xk = _mm512_set1_pd(x[i + 1]), yk = _mm512_set1_pd(y[i + 1]),
+                  zk = _mm512_set1_pd(z[i + 1]);
+    const __m512d mi = _mm512_set1_pd(m[i]), mk = _mm512_set1_pd(m[i + 1]);
+    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
+    __m512d tx = sx, ty = sx, tz = sx, tp = sx;
+    for (std::size_t j = b0; j < b1; j += 8) {
+      const __mmask8 k = b1 - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (b1 - j)) - 1);
+      const __m512d xj = _mm512_maskz_loadu_pd(k, x + j), yj = _mm512_maskz_loadu_pd(k, y + j);
+      const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
+      const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
+      const __m512d ex = _mm512_sub_pd(xj, xk), ey = _mm512_sub_pd(yj, yk), ez = _mm512_sub_pd(zj, zk);
+      const __m512d inv = inverse_distance(
+          _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
+      const __m512d inw = inverse_distance(
+          _mm512_fmadd_pd(ex, ex, _mm512_fmadd_pd(ey, ey, _mm512_fmadd_pd(ez, ez, soft))));
+      const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
+      const __m512d inw3 = _mm512_mul_pd(inw, _mm512_mul_pd(inw, inw));
+      const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);
+      const __m512d gk = _mm512_mul_pd(mj, inw3), gj = _mm512_mul_pd(mk, inw3);
+      sx = _mm512_mask3_fmadd_pd(fi, dx, sx, k);
+      sy = _mm512_mask3_fmadd_pd(fi, dy, sy, k);
+      sz = _mm512_mask3_fmadd_pd(fi, dz, sz, k);
+      sp = _mm512_mask3_fmadd_pd(mj, inv, sp, k);
+      tx = _mm512_mask3_fmadd_pd(gk, ex, tx, k);
+      ty = _mm512_mask3_fmadd_pd(gk, ey, ty, k);
+      tz = _mm512_mask3_fmadd_pd(gk, ez, tz, k);
+      tp = _mm512_mask3_fmadd_pd(mj, inw, tp, k);
+      const __m512d bx = _mm512_fmadd_pd(fj, dx, _mm512_mul_pd(gj, ex));
+      const __m512d by = _mm512_fmadd_pd(fj, dy, _mm512_mul_pd(gj, ey));
+      const __m512d bz = _mm512_fmadd_pd(fj, dz, _mm512_mul_pd(gj, ez));
+      const __m512d bp = _mm512_fmadd_pd(mi, inv, _mm512_mul_pd(mk, inw));
+      _mm512_mask_storeu_pd(ax + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, ax + j), bx));
+      _mm512_mask_storeu_pd(ay + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, ay + j), by));
+      _mm512_mask_storeu_pd(az + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, az + j), bz));
+      _mm512_mask_storeu_pd(phi + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, phi + j), bp));
+    }
+    add_sums(i, lane_sums4(sx, sy, sz, sp));
+    add_sums(i + 1, lane_sums4(tx, ty, tz, tp));
+  }
+  for (; i < a1; ++i) {
     const __m512d xi = _mm512_set1_pd(x[i]), yi = _mm512_set1_pd(y[i]), zi = _mm512_set1_pd(z[i]);
     const __m512d mi = _mm512_set1_pd(m[i]);
     __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
@@ -79,11 +144,8 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, y + j), yi);
       const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, z + j), zi);
       const __m512d mj = _mm512_maskz_loadu_pd(k, m + j);
-      const __m512d r2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft)));
-      const __m512d h = _mm512_mul_pd(half, r2);
-      __m512d inv = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
+      const __m512d inv = inverse_distance(
+          _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);
       sx = _mm512_mask3_fmadd_pd(fi, dx, sx, k);
@@ -95,10 +157,7 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       _mm512_mask_storeu_pd(az + j, k, _mm512_fnmadd_pd(fj, dz, _mm512_maskz_loadu_pd(k, az + j)));
       _mm512_mask_storeu_pd(phi + j, k, _mm512_fnmadd_pd(mi, inv, _mm512_maskz_loadu_pd(k, phi + j)));
     }
-    ax[i] += horizontal_sum(sx);
-    ay[i] += horizontal_sum(sy);
-    az[i] += horizontal_sum(sz);
-    phi[i] -= horizontal_sum(sp);
+    add_sums(i, lane_sums4(sx, sy, sz, sp));
   }
 }
 #else
@@ -139,10 +198,28 @@ void self_block(const double* x, const double* y, const double* z, const double*
     pair_block(x, y, z, m, i, i + 1, i + 1, a1, eps2, ax, ay, az, phi);
 }
 
+// What the walk reads of a cell to decide an interaction, in one 64-byte line (the walk's time
+// goes mostly into fetching cells, so the multipole moments, read only when a pair is accepted,
+// stay in their own array).
+struct alignas(64) WalkCell {
+  double x, y, z;       // centre of mass
+  double r_max;         // largest distance of a particle from it
+  double inverse_theta;  // 1 / theta(M)
+  double unused;
+  std::uint32_t begin, end;  // particles [begin, end)
+  std::int32_t first_child;  // -1: a leaf
+  std::uint32_t child_count;
+
+  bool is_leaf() const { return first_child < 0; }
+  std::uint32_t count() const { return end - begin; }
+};
+static_assert(sizeof(WalkCell) == 64);
+
 // The walk's copy of the particles (separate coordinate arrays, so the direct sums vectorise)
-// and each cell's 1 / theta(M); kept between evaluations with the workspace.
+// and of the cells; kept between evaluations with the workspace.
 struct Sources {
-  std::vector<double> x, y, z, m, inverse_theta;
+  std::vector<double> x, y, z, m;
+  std::vector<WalkCell> cells;
 };
 
 class DualWalk {
@@ -150,19 +227,26 @@ class DualWalk {
   DualWalk(const tree::Octree& tree, std::span<const CellMoments> moments,
            std::span<const Vec3> position, std::span<const double> mass,
            const FmmSettings& settings, double softening, Sources& sources)
-      : nodes_(tree.nodes()),
-        moments_(moments),
+      : moments_(moments),
         direct_limit_(settings.direct_pair_limit),
         eps2_(softening * softening),
         x_(sources.x),
         y_(sources.y),
         z_(sources.z),
         m_(sources.m),
-        inverse_theta_(sources.inverse_theta) {
+        cells_(sources.cells) {
     const double total = moments.empty() ? 0.0 : moments[0].mass;
-    sources.inverse_theta.resize(moments.size());
-    for (std::size_t c = 0; c < moments.size(); ++c)
-      sources.inverse_theta[c] = 1.0 / opening_angle(settings.theta, moments[c].mass / total);
+    const auto& nodes = tree.nodes();
+    const auto cell_count = static_cast<std::ptrdiff_t>(moments.size());
+    sources.cells.resize(moments.size());
+#pragma omp parallel for schedule(static) if (cell_count > parallel_threshold)
+    for (std::ptrdiff_t c = 0; c < cell_count; ++c) {
+      const CellMoments& m = moments[c];
+      const auto& node = nodes[c];
+      sources.cells[c] = {m.centre.x(), m.centre.y(), m.centre.z(), m.r_max,
+                          1.0 / opening_angle(settings.theta, m.mass / total), 0.0,
+                          node.begin, node.end, node.first_child, node.child_count};
+    }
     const std::size_t n = position.size();
     sources.x.resize(n);
     sources.y.resize(n);
@@ -177,14 +261,14 @@ class DualWalk {
 
   // Everything within one cell.
   void self(std::uint32_t c, Accumulator& acc) const {
-    const auto& node = nodes_[c];
+    const WalkCell& node = cells_[c];
     if (node.is_leaf() || node.count() * node.count() <= 2 * direct_limit_) {
       direct_self(node.begin, node.end, acc);
       return;
     }
-    for (int k = 0; k < node.child_count; ++k) self(node.first_child + k, acc);
-    for (int k = 0; k < node.child_count; ++k)
-      for (int l = k + 1; l < node.child_count; ++l)
+    for (std::uint32_t k = 0; k < node.child_count; ++k) self(node.first_child + k, acc);
+    for (std::uint32_t k = 0; k < node.child_count; ++k)
+      for (std::uint32_t l = k + 1; l < node.child_count; ++l)
         mutual(node.first_child + k, node.first_child + l, acc);
   }
 
@@ -195,18 +279,15 @@ class DualWalk {
     while (!stack.empty()) {
       const auto [p, q] = stack.back();
       stack.pop_back();
-      const CellMoments& mp = moments_[p];
-      const CellMoments& mq = moments_[q];
-      const Vec3 d = mp.centre - mq.centre;
+      const WalkCell& np = cells_[p];
+      const WalkCell& nq = cells_[q];
+      const Vec3 d(np.x - nq.x, np.y - nq.y, np.z - nq.z);
       // The heavier cell's angle: its pull dominates the errors of both sides.
-      const double reach =
-          (mp.r_max + mq.r_max) * std::max(inverse_theta_[p], inverse_theta_[q]);
+      const double reach = (np.r_max + nq.r_max) * std::max(np.inverse_theta, nq.inverse_theta);
       if (reach * reach < d.squaredNorm()) {
         cell_cell(p, q, d, acc);
         continue;
       }
-      const auto& np = nodes_[p];
-      const auto& nq = nodes_[q];
       if ((np.is_leaf() && nq.is_leaf()) || np.count() * nq.count() <= direct_limit_) {
         direct_pair(np.begin, np.end, nq.begin, nq.end, acc);
         continue;
@@ -214,16 +295,16 @@ class DualWalk {
       // Split the larger cell (the one whose size limits the criterion). A leaf that is the
       // larger one splits into its particles: its size would otherwise keep spoiling the
       // expansion the other cell's pieces send it.
-      if (mp.r_max >= mq.r_max) {
+      if (np.r_max >= nq.r_max) {
         if (np.is_leaf())
           for (auto i = np.begin; i < np.end; ++i) particle_cell(i, q, acc);
         else
-          for (int k = 0; k < np.child_count; ++k) stack.emplace_back(np.first_child + k, q);
+          for (std::uint32_t k = 0; k < np.child_count; ++k) stack.emplace_back(np.first_child + k, q);
       } else {
         if (nq.is_leaf())
           for (auto i = nq.begin; i < nq.end; ++i) particle_cell(i, p, acc);
         else
-          for (int k = 0; k < nq.child_count; ++k) stack.emplace_back(p, nq.first_child + k);
+          for (std::uint32_t k = 0; k < nq.child_count; ++k) stack.emplace_back(p, nq.first_child + k);
       }
     }
   }
@@ -239,10 +320,11 @@ class DualWalk {
     while (!stack.empty()) {
       const std::uint32_t c = stack.back();
       stack.pop_back();
-      const CellMoments& m = moments_[c];
-      const Vec3 d = xi - m.centre;
-      const double reach = m.r_max * inverse_theta_[c];
+      const WalkCell& cell = cells_[c];
+      const Vec3 d = xi - Vec3(cell.x, cell.y, cell.z);
+      const double reach = cell.r_max * cell.inverse_theta;
       if (reach * reach < d.squaredNorm()) {
+        const CellMoments& m = moments_[c];
         GreensDerivatives g = greens_derivatives(d, eps2_);
         const Vec3 a = cell_acceleration(g, m.mass, &m.quadrupole);
         acc.ax[i] += a.x();
@@ -255,21 +337,19 @@ class DualWalk {
         acc.cell_interactions += 1;
         continue;
       }
-      const auto& node = nodes_[c];
-      if (node.is_leaf())
-        direct_pair(i, i + 1, node.begin, node.end, acc);
+      if (cell.is_leaf())
+        direct_pair(i, i + 1, cell.begin, cell.end, acc);
       else
-        for (int k = 0; k < node.child_count; ++k) stack.push_back(node.first_child + k);
+        for (std::uint32_t k = 0; k < cell.child_count; ++k) stack.push_back(cell.first_child + k);
     }
   }
 
  private:
   void cell_cell(std::uint32_t p, std::uint32_t q, const Vec3& d, Accumulator& acc) const {
     // One set of Green's function derivatives serves both directions: odd orders change sign.
-    GreensDerivatives g = greens_derivatives(d, eps2_);
-    add_expansion_from_cell(acc.cells[p], g, moments_[q].mass, moments_[q].quadrupole);
-    g.x = -d;
-    add_expansion_from_cell(acc.cells[q], g, moments_[p].mass, moments_[p].quadrupole);
+    const GreensDerivatives g = greens_derivatives(d, eps2_);
+    add_mutual_expansions(acc.cells[p], acc.cells[q], g, moments_[p].mass, moments_[p].quadrupole,
+                          moments_[q].mass, moments_[q].quadrupole);
     acc.interactions += 2;
     acc.cell_interactions += 1;
   }
@@ -293,7 +373,6 @@ class DualWalk {
     acc.particle_pairs += 0.5 * double(a1 - a0) * (a1 - a0 - 1);
   }
 
-  const std::vector<tree::Octree::Node>& nodes_;
   std::span<const CellMoments> moments_;
   unsigned direct_limit_;
   double eps2_;
@@ -301,7 +380,7 @@ class DualWalk {
   const std::vector<double>& y_;
   const std::vector<double>& z_;
   const std::vector<double>& m_;
-  const std::vector<double>& inverse_theta_;  // 1 / theta(M) per cell
+  const std::vector<WalkCell>& cells_;
 };
 
 // Units of work for the threads: the self-interactions and sibling pairs a few levels down.

@@ -12,16 +12,16 @@ namespace sphlab::gravity {
 
 struct FmmSettings {
   // Accuracy parameter theta_0. Cells A and B interact as wholes when
-  //   r_max(A) / theta(M_A) + r_max(B) / theta(M_B) < |z_A - z_B|,
+  //   (r_max(A) + r_max(B)) / min(theta(M_A), theta(M_B)) < |z_A - z_B|,
   // r_max being a cell's largest particle distance from its centre of mass z, with the
-  // mass-dependent opening angle of Dehnen (2002, eq. 13),
+  // mass-dependent opening angle of Dehnen (2002, eq. 13), the heavier cell's deciding,
   //   theta^5 / (1 - theta)^2 = theta_0^5 / (1 - theta_0)^2 (M / M_total)^(-1/3):
   // theta_0 for a cell holding all the mass, larger for lighter cells, so the errors from the
   // few massive cells, which dominate every particle's force, stay small while the many light
   // ones are cheap. Smaller theta_0: more accurate and slower. The default gives an rms
-  // relative force error of about 1.3e-3 for a Plummer sphere of 10^6 particles (see
-  // sim/gravity/README.md).
-  double theta = 0.35;
+  // relative force error of 1.31e-3 for a Plummer sphere of 10^6 particles (0.35 gave 1.44e-3,
+  // over issue 3's 1.4e-3; see sim/gravity/README.md).
+  double theta = 0.34;
   // Pairs of cells with N_A N_B at most this that fail the criterion are summed directly
   // instead of being split further (cheaper than several cell-cell terms).
   unsigned direct_pair_limit = 512;

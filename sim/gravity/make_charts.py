@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 BARNES_HUT_THETAS = [0.3, 0.5, 0.7, 1.0]
-FMM_THETAS = [0.25, 0.35, 0.5, 0.7]
+FMM_THETAS = [0.25, 0.34, 0.5, 0.7]
 
 
 def bench(sphlab, args):

@@ -78,6 +78,14 @@ struct LocalExpansion {
 void add_expansion_from_cell(LocalExpansion& target, const GreensDerivatives& d, double mass,
                              const Sym2& q);
 
+// Both directions of one cell-cell interaction at once: `a` receives the expansion of source b
+// and `b` that of source a, with d the Green's function derivatives at x = z_a - z_b. The same
+// as two add_expansion_from_cell() calls (the second with x -> -x), but the second- and
+// third-order tensors, which differ between the two sides only by the source mass and, at odd
+// order, the sign, are formed once.
+void add_mutual_expansions(LocalExpansion& a, LocalExpansion& b, const GreensDerivatives& d,
+                           double mass_a, const Sym2& q_a, double mass_b, const Sym2& q_b);
+
 // Acceleration (per unit G) a particle at separation x from a cell's centre feels: monopole,
 // plus the quadrupole term -(1/2) Q:d3psi when asked (Barnes-Hut).
 Vec3 cell_acceleration(const GreensDerivatives& d, double mass, const Sym2* q);

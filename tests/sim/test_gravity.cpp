@@ -57,6 +57,29 @@ double momentum_violation(const Field& f, const Particles& p) {
   return net.norm() / scale;
 }
 
+// The fused mutual form of a cell-cell interaction gives each side what the one-sided form
+// gives it (the second call at x -> -x), to round-off: it only shares the tensor products.
+TEST(Gravity, MutualExpansionsEqualTwoOneSidedOnes) {
+  const Vec3 x(0.7, -0.4, 1.3);
+  const Sym2 qa{0.3, 0.05, -0.02, 0.2, 0.01, 0.25}, qb{0.1, -0.03, 0.04, 0.15, -0.02, 0.12};
+  const double ma = 2.5, mb = 0.8, eps2 = 1e-4;
+  LocalExpansion a, b, a_ref, b_ref;
+  GreensDerivatives g = greens_derivatives(x, eps2);
+  add_mutual_expansions(a, b, g, ma, qa, mb, qb);
+  add_expansion_from_cell(a_ref, g, mb, qb);
+  g.x = -x;
+  add_expansion_from_cell(b_ref, g, ma, qa);
+  const auto expect_same = [](const LocalExpansion& e, const LocalExpansion& ref) {
+    const double scale = std::abs(ref.c0) + ref.c1.norm();
+    EXPECT_NEAR(e.c0, ref.c0, 1e-14 * scale);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e.c1[k], ref.c1[k], 1e-14 * scale);
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(e.c2[k], ref.c2[k], 1e-14 * std::abs(ref.c2[0]));
+    for (int k = 0; k < 10; ++k) EXPECT_NEAR(e.c3[k], ref.c3[k], 1e-14 * std::abs(ref.c3[0]));
+  };
+  expect_same(a, a_ref);
+  expect_same(b, b_ref);
+}
+
 TEST(Gravity, CellMomentsEqualDirectSums) {
   const SortedSet s = sorted(testing::random_cloud(3000, 21, true));
   const auto moments = compute_moments(s.tree, s.particles.position, s.particles.mass);

@@ -33,7 +33,7 @@ TEST(SceneGravity, FmmRunStaysCloseToDirectRun) {
   for (std::size_t i = 0; i < direct.size(); ++i)
     sum += (fmm.position[i] - direct.position[i]).squaredNorm();
   const double rms = std::sqrt(sum / direct.size());
-  // Force errors of ~1e-3 (theta = 0.35) displace particles by ~1e-3 of how far forces moved
+  // Force errors of ~1e-3 (theta = 0.34) displace particles by ~1e-3 of how far forces moved
   // them; the unrelaxed lattice moon settles and is stretched by several hundred km in 0.3 h,
   // and SPH's pressure waves spread the differences. Measured 0.67 km; the bound, 2 km, is
   // 1/870 of the moon's radius, while a wrong force law would be off by tens of km.

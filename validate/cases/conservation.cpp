@@ -81,7 +81,7 @@ ConservationRecord conservation_record(std::string case_name, std::string run,
   }
   // Angular momentum: SPH and direct pair forces are central, so only Beeman's truncation
   // (O(dt^2), not exactly conserving r x v) changes it; fmm's truncated expansions are not
-  // exactly central either, a torque of the order of its force error (1e-3 at theta 0.35)
+  // exactly central either, a torque of the order of its force error (1e-3 at theta 0.34)
   // times a small fraction that does not cancel.
   const bool central = !physics.gravity.enabled ||
                        std::holds_alternative<gravity::DirectSettings>(physics.gravity.method);

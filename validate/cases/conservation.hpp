@@ -22,7 +22,7 @@ ConservationRecord conservation_record(std::string case_name, std::string run,
                                        std::string description, const PhysicsConfig& physics,
                                        const RunResult& result, const RunScales& scales);
 
-// A words-only description of the methods, e.g. "fmm (theta 0.35), poly6/spiky, C = 0.3".
+// A words-only description of the methods, e.g. "fmm (theta 0.34), poly6/spiky, C = 0.3".
 std::string describe_methods(const PhysicsConfig& physics);
 
 // The conservation case: three checks (energy, momentum, angular momentum) per recorded run.

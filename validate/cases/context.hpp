@@ -19,7 +19,7 @@ namespace sphlab::validation {
 struct ConservationRecord {
   std::string case_name, run;  // e.g. "polytrope_equilibrium", "n1_N1000" (an identifier)
   std::string description;     // e.g. "n = 1, N = 1000, held for 20 t_dyn"
-  std::string methods;         // e.g. "fmm theta 0.35, Beeman C 0.3"
+  std::string methods;         // e.g. "fmm theta 0.34, Beeman C 0.3"
   long steps = 0;
   double energy_error = 0;            // |dE| / (|E_kin| + |E_int| + |E_pot|) at the start
   double momentum_error = 0;          // |dP| / (M v_scale)

@@ -82,7 +82,7 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
       "their mass coordinates, over rho_c; held: drift of the 90 %-mass radius and the central "
       "density (mean of the innermost 2 % of the mass), the mean over the last 2 t_dyn against "
       "the first 2. Code defaults: poly6 density, spiky pressure gradient, 57 neighbours, fmm "
-      "gravity (theta 0.35) with Plummer softening of a tenth of the mean initial h, Beeman at "
+      "gravity (theta 0.34) with Plummer softening of a tenth of the mean initial h, Beeman at "
       "C = 0.3.",
       settings.hold_dynamical_times);
   report::Chart profiles{"Relaxed density profiles against Lane-Emden", "r / R", "rho / rho_c",

@@ -220,7 +220,8 @@ report::Case speed_accuracy_gravity(Context& /*context*/) {
   double fmm_default_error = 0;
   for (const bool fmm : {false, true}) {
     std::vector<double> seconds, errors;
-    for (const double theta : fmm ? std::vector<double>{0.25, 0.35, 0.5, 0.7}
+    const double fmm_default = gravity::FmmSettings{}.theta;
+    for (const double theta : fmm ? std::vector<double>{0.25, fmm_default, 0.5, 0.7}
                                   : std::vector<double>{0.3, 0.5, 0.7, 1.0}) {
       const gravity::Method method = fmm ? gravity::Method{gravity::FmmSettings{theta}}
                                          : gravity::Method{gravity::BarnesHutSettings{theta}};
@@ -229,13 +230,14 @@ report::Case speed_accuracy_gravity(Context& /*context*/) {
       const std::vector<Vec3> a = evaluate(method, t);
       seconds.push_back(t);
       errors.push_back(rms_error(a));
-      if (fmm && theta == 0.35) fmm_default_error = errors.back();
+      if (fmm && theta == fmm_default) fmm_default_error = errors.back();
     }
     chart.series.push_back(points(fmm ? "fmm (theta 0.25 - 0.7)" : "barnes-hut (theta 0.3 - 1)",
                                   seconds, errors));
   }
   c.checks.push_back(make_check(
-      {"fmm_default_error", "rms relative force error, fmm at its default theta 0.35", "",
+      {"fmm_default_error",
+       fmt::format("rms relative force error, fmm at its default theta {}", gravity::FmmSettings{}.theta), "",
        fmm_default_error, report::Comparison::at_most, 3e-3, 0,
        "sim/gravity/README.md measures 1.3e-3 at 10^6 particles; the error grows slowly towards "
        "small N, where cells hold fewer particles",

@@ -26,7 +26,7 @@ double case_softening(std::size_t particles, double radius = 1.0);
 analytic::Polytrope unit_polytrope(double index);
 
 // The physics a star of index n is relaxed and run with: SPH with the given kernels, fmm
-// gravity (theta 0.35) with case_softening, Beeman at C = 0.3, and
+// gravity (theta 0.34) with case_softening, Beeman at C = 0.3, and
 //  n = 1, 1.5: the polytropic EOS P = K rho^(1 + 1/n) (thesis eq. 35), stable for
 //    gamma = 1 + 1/n > 4/3;
 //  n = 3: an ideal gas with gamma = 5/3 carrying the n = 3 structure (the Eddington standard
