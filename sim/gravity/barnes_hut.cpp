@@ -1,5 +1,9 @@
 #include "sim/gravity/barnes_hut.hpp"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -11,37 +15,121 @@ namespace sphlab::gravity {
 
 namespace {
 
-// One leaf's interaction list: the cells used whole (their moments copied into separate arrays,
-// so the sum over them vectorises) and the particle ranges summed directly.
+// The cells as the walk reads them, one array per quantity, so that the criterion is tested
+// for all children of an opened cell at once (they are stored next to each other) and the used
+// ones are copied to the list in one compressing store per quantity.
+struct CellTable {
+  std::vector<double> x, y, z, opening2, m, qxx, qxy, qxz, qyy, qyz, qzz;
+  std::vector<std::int32_t> first_child;  // -1: a leaf
+  std::vector<std::uint32_t> child_count, begin, end;
+
+  std::vector<double>* doubles(int k) {
+    std::vector<double>* all[] = {&x, &y, &z, &opening2, &m, &qxx, &qxy, &qxz, &qyy, &qyz, &qzz};
+    return all[k];
+  }
+  void resize(std::size_t count) {
+    for (int k = 0; k < 11; ++k) doubles(k)->resize(count);
+    first_child.resize(count);
+    child_count.resize(count);
+    begin.resize(count);
+    end.resize(count);
+  }
+};
+
+// One group's interaction list: the cells used whole (their moments in separate arrays, so the
+// sum over them vectorises) and the particles of the opened leaves, copied next to each other
+// for one long direct loop. `cells` and `particles` count the used part; the arrays only grow,
+// and always hold at least eight spare cells, so that a whole sibling set can be stored.
 struct InteractionList {
   std::vector<double> x, y, z, m, qxx, qxy, qxz, qyy, qyz, qzz;
-  // The particles of the opened leaves, copied next to each other for one long direct loop.
   std::vector<double> px, py, pz, pm;
-  std::size_t own_offset = 0;  // where the walking leaf's own particles start in that copy
+  std::size_t cells = 0, particles = 0;
+  std::size_t own_offset = 0;  // where the walking group's own particles start in that copy
 
-  void clear() {
-    for (auto* v : {&x, &y, &z, &m, &qxx, &qxy, &qxz, &qyy, &qyz, &qzz, &px, &py, &pz, &pm}) v->clear();
+  void clear() { cells = particles = 0; }
+  void make_room_for_cells(std::size_t more) {
+    if (cells + more <= x.size()) return;
+    for (auto* v : {&x, &y, &z, &m, &qxx, &qxy, &qxz, &qyy, &qyz, &qzz})
+      v->resize(std::max<std::size_t>(64, 2 * (cells + more)));
+  }
+  void add_cell(const CellTable& t, std::uint32_t c) {
+    make_room_for_cells(1);
+    x[cells] = t.x[c];
+    y[cells] = t.y[c];
+    z[cells] = t.z[c];
+    m[cells] = t.m[c];
+    qxx[cells] = t.qxx[c];
+    qxy[cells] = t.qxy[c];
+    qxz[cells] = t.qxz[c];
+    qyy[cells] = t.qyy[c];
+    qyz[cells] = t.qyz[c];
+    qzz[cells] = t.qzz[c];
+    ++cells;
   }
   void add_particles(const double* xs, const double* ys, const double* zs, const double* ms,
                      std::uint32_t begin, std::uint32_t end) {
-    px.insert(px.end(), xs + begin, xs + end);
-    py.insert(py.end(), ys + begin, ys + end);
-    pz.insert(pz.end(), zs + begin, zs + end);
-    pm.insert(pm.end(), ms + begin, ms + end);
-  }
-  void add_cell(const CellMoments& c) {
-    x.push_back(c.centre.x());
-    y.push_back(c.centre.y());
-    z.push_back(c.centre.z());
-    m.push_back(c.mass);
-    qxx.push_back(c.quadrupole[0]);
-    qxy.push_back(c.quadrupole[1]);
-    qxz.push_back(c.quadrupole[2]);
-    qyy.push_back(c.quadrupole[3]);
-    qyz.push_back(c.quadrupole[4]);
-    qzz.push_back(c.quadrupole[5]);
+    const std::size_t count = end - begin;
+    if (particles + count > px.size())
+      for (auto* v : {&px, &py, &pz, &pm}) v->resize(std::max<std::size_t>(256, 2 * (particles + count)));
+    std::copy(xs + begin, xs + end, px.data() + particles);
+    std::copy(ys + begin, ys + end, py.data() + particles);
+    std::copy(zs + begin, zs + end, pz.data() + particles);
+    std::copy(ms + begin, ms + end, pm.data() + particles);
+    particles += count;
   }
 };
+
+// Which of the `count` cells from `first` pass the criterion seen from the box [lo, hi]: bit k
+// for cell first + k. Eight at a time with AVX-512.
+std::uint32_t usable_cells(const CellTable& t, std::uint32_t first, std::uint32_t count,
+                           const Vec3& lo, const Vec3& hi) {
+#if defined(__AVX512F__)
+  const __mmask8 k = __mmask8((1u << count) - 1);  // count <= 8: the children of one cell
+  const auto gap2 = [&](const std::vector<double>& c, int axis) {
+    const __m512d v = _mm512_maskz_loadu_pd(k, c.data() + first);
+    // (maskz_max: GCC 12 warns about the unmasked form)
+    const __m512d g = _mm512_maskz_max_pd(
+        0xff, _mm512_maskz_max_pd(0xff, _mm512_sub_pd(_mm512_set1_pd(lo[axis]), v),
+                                  _mm512_sub_pd(v, _mm512_set1_pd(hi[axis]))),
+        _mm512_setzero_pd());
+    return _mm512_mul_pd(g, g);
+  };
+  const __m512d d2 = _mm512_add_pd(_mm512_add_pd(gap2(t.x, 0), gap2(t.y, 1)), gap2(t.z, 2));
+  return _mm512_mask_cmp_pd_mask(k, d2, _mm512_maskz_loadu_pd(k, t.opening2.data() + first), _CMP_GT_OQ);
+#else
+  std::uint32_t bits = 0;
+  for (std::uint32_t j = 0; j < count; ++j) {
+    const Vec3 c(t.x[first + j], t.y[first + j], t.z[first + j]);
+    if (tree::point_box_distance2(c, lo, hi) > t.opening2[first + j]) bits |= 1u << j;
+  }
+  return bits;
+#endif
+}
+
+// Appends the cells first + k for the set bits k of `use` to the list.
+void add_cells(const CellTable& t, std::uint32_t first, std::uint32_t use, InteractionList& list) {
+#if defined(__AVX512F__)
+  list.make_room_for_cells(8);
+  const __mmask8 k = __mmask8(use);
+  const auto copy = [&](const std::vector<double>& from, std::vector<double>& to) {
+    _mm512_mask_compressstoreu_pd(to.data() + list.cells, k, _mm512_maskz_loadu_pd(k, from.data() + first));
+  };
+  copy(t.x, list.x);
+  copy(t.y, list.y);
+  copy(t.z, list.z);
+  copy(t.m, list.m);
+  copy(t.qxx, list.qxx);
+  copy(t.qxy, list.qxy);
+  copy(t.qxz, list.qxz);
+  copy(t.qyy, list.qyy);
+  copy(t.qyz, list.qyz);
+  copy(t.qzz, list.qzz);
+  list.cells += static_cast<std::size_t>(__builtin_popcount(use));
+#else
+  for (std::uint32_t j = 0; use != 0; ++j, use >>= 1)
+    if (use & 1u) list.add_cell(t, first + j);
+#endif
+}
 
 }  // namespace
 
@@ -56,11 +144,26 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
   // Per cell, the distance beyond which it may be used whole: s / theta + delta, with s the
   // side of the cell's particles' box (tighter than its octree cube, never smaller than the
   // spread of its mass in any direction).
-  std::vector<double> opening(nodes.size());
-  for (std::size_t c = 0; c < nodes.size(); ++c) {
-    const Vec3 box_centre = 0.5 * (nodes[c].box_min + nodes[c].box_max);
-    const double side = (nodes[c].box_max - nodes[c].box_min).maxCoeff();
-    opening[c] = side / settings.theta + (moments[c].centre - box_centre).norm();
+  CellTable cells;
+  cells.resize(nodes.size());
+  const auto cell_count = static_cast<std::ptrdiff_t>(nodes.size());
+#pragma omp parallel for schedule(static) if (cell_count > parallel_threshold)
+  for (std::ptrdiff_t c = 0; c < cell_count; ++c) {
+    const auto& node = nodes[c];
+    const CellMoments& mc = moments[c];
+    const Vec3 box_centre = 0.5 * (node.box_min + node.box_max);
+    const double side = (node.box_max - node.box_min).maxCoeff();
+    const double opening = side / settings.theta + (mc.centre - box_centre).norm();
+    cells.x[c] = mc.centre.x();
+    cells.y[c] = mc.centre.y();
+    cells.z[c] = mc.centre.z();
+    cells.opening2[c] = opening * opening;
+    cells.m[c] = mc.mass;
+    for (int k = 0; k < 6; ++k) (*cells.doubles(5 + k))[c] = mc.quadrupole[k];
+    cells.first_child[c] = node.first_child;
+    cells.child_count[c] = node.child_count;
+    cells.begin[c] = node.begin;
+    cells.end[c] = node.end;
   }
   std::vector<double> xs(n), ys(n), zs(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -99,20 +202,29 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
       // One walk for the group: a cell is used whole only if it passes the criterion from every
       // point of the group's box, which makes it at least as safe for each particle.
       list.clear();
-      stack.assign(1, 0);
-      while (!stack.empty()) {
-        const std::uint32_t c = stack.back();
-        stack.pop_back();
-        const auto& node = nodes[c];
-        const double d2 = tree::point_box_distance2(moments[c].centre, lo, hi);
-        if (d2 > opening[c] * opening[c]) {
-          list.add_cell(moments[c]);
-        } else if (node.is_leaf()) {
-          if (c == group.leaf) list.own_offset = list.pm.size() + (group.begin - node.begin);
-          list.add_particles(xs.data(), ys.data(), zs.data(), mass.data(), node.begin, node.end);
-        } else {
-          for (int k = 0; k < node.child_count; ++k) stack.push_back(node.first_child + k);
+      stack.clear();
+      // The stack holds opened cells, whose children are still to be tested.
+      const auto open = [&](std::uint32_t c) {
+        if (cells.first_child[c] >= 0) {
+          stack.push_back(c);
+          return;
         }
+        if (c == group.leaf) list.own_offset = list.particles + (group.begin - cells.begin[c]);
+        list.add_particles(xs.data(), ys.data(), zs.data(), mass.data(), cells.begin[c], cells.end[c]);
+      };
+      if (usable_cells(cells, 0, 1, lo, hi) != 0)
+        add_cells(cells, 0, 1, list);
+      else
+        open(0);
+      while (!stack.empty()) {
+        const std::uint32_t parent = stack.back();
+        stack.pop_back();
+        const auto first = static_cast<std::uint32_t>(cells.first_child[parent]);
+        const std::uint32_t count = cells.child_count[parent];
+        const std::uint32_t use = usable_cells(cells, first, count, lo, hi);
+        if (use != 0) add_cells(cells, first, use, list);
+        for (std::uint32_t rest = ~use & ((1u << count) - 1); rest != 0; rest &= rest - 1)
+          open(first + static_cast<std::uint32_t>(__builtin_ctz(rest)));
       }
       double members = 0;
       for (auto i = group.begin; i < group.end; ++i) {
@@ -121,17 +233,17 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
         const PairSum far = gather_cells(list.x.data(), list.y.data(), list.z.data(), list.m.data(),
                                          list.qxx.data(), list.qxy.data(), list.qxz.data(),
                                          list.qyy.data(), list.qyz.data(), list.qzz.data(),
-                                         list.m.size(), xs[i], ys[i], zs[i], eps2,
+                                         list.cells, xs[i], ys[i], zs[i], eps2,
                                          settings.quadrupole);
         const PairSum near =
             gather_pairs(list.px.data(), list.py.data(), list.pz.data(), list.pm.data(),
-                         list.pm.size(), list.own_offset + (i - group.begin), xs[i], ys[i], zs[i], eps2);
+                         list.particles, list.own_offset + (i - group.begin), xs[i], ys[i], zs[i], eps2);
         acceleration[i] += G * Vec3(far.ax + near.ax, far.ay + near.ay, far.az + near.az);
         potential[i] = G * (far.phi + near.phi);
       }
-      cell_terms_total += members * list.m.size();
-      pair_terms_total += members * (list.pm.size() - 1);
-      interactions += members * (list.m.size() + list.pm.size() - 1);
+      cell_terms_total += members * list.cells;
+      pair_terms_total += members * (list.particles - 1);
+      interactions += members * (list.cells + list.particles - 1);
     }
   }
   const auto evaluated = static_cast<double>(targets ? targets->size() : n);
