@@ -189,7 +189,7 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
   double interactions = 0, cell_terms_total = 0, pair_terms_total = 0;
 #pragma omp parallel reduction(+ : interactions, cell_terms_total, pair_terms_total) if (static_cast<std::ptrdiff_t>(n) > heavy_parallel_threshold)
   {
-    std::vector<std::uint32_t> stack;
+    std::vector<std::uint32_t> stack, members;
     InteractionList list;
 #pragma omp for schedule(dynamic, 32)
     for (std::ptrdiff_t g = 0; g < group_count; ++g) {
@@ -226,24 +226,33 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
         for (std::uint32_t rest = ~use & ((1u << count) - 1); rest != 0; rest &= rest - 1)
           open(first + static_cast<std::uint32_t>(__builtin_ctz(rest)));
       }
-      double members = 0;
-      for (auto i = group.begin; i < group.end; ++i) {
-        if (!is_target(i)) continue;
-        ++members;
-        const PairSum far = gather_cells(list.x.data(), list.y.data(), list.z.data(), list.m.data(),
-                                         list.qxx.data(), list.qxy.data(), list.qxz.data(),
-                                         list.qyy.data(), list.qyz.data(), list.qzz.data(),
-                                         list.cells, xs[i], ys[i], zs[i], eps2,
-                                         settings.quadrupole);
-        const PairSum near =
-            gather_pairs(list.px.data(), list.py.data(), list.pz.data(), list.pm.data(),
-                         list.particles, list.own_offset + (i - group.begin), xs[i], ys[i], zs[i], eps2);
-        acceleration[i] += G * Vec3(far.ax + near.ax, far.ay + near.ay, far.az + near.az);
-        potential[i] = G * (far.phi + near.phi);
+      // The group's targets, two at a time through the cell list (an odd one out is paired
+      // with itself and written once).
+      members.clear();
+      for (auto i = group.begin; i < group.end; ++i)
+        if (is_target(i)) members.push_back(i);
+      const auto member_count = static_cast<std::uint32_t>(members.size());
+      for (std::uint32_t k = 0; k < member_count; k += 2) {
+        const std::uint32_t pair[2] = {members[k], members[std::min(k + 1, member_count - 1)]};
+        const TwoPairSums far = gather_cells(
+            list.x.data(), list.y.data(), list.z.data(), list.m.data(), list.qxx.data(),
+            list.qxy.data(), list.qxz.data(), list.qyy.data(), list.qyz.data(), list.qzz.data(),
+            list.cells, position[pair[0]], position[pair[1]], eps2, settings.quadrupole);
+        const PairSum* far_of[2] = {&far.first, &far.second};
+        for (std::uint32_t o = 0; o < std::min(2u, member_count - k); ++o) {
+          const std::uint32_t i = pair[o];
+          const PairSum& f = *far_of[o];
+          const PairSum near = gather_pairs(list.px.data(), list.py.data(), list.pz.data(),
+                                            list.pm.data(), list.particles,
+                                            list.own_offset + (i - group.begin), xs[i], ys[i], zs[i], eps2);
+          acceleration[i] += G * Vec3(f.ax + near.ax, f.ay + near.ay, f.az + near.az);
+          potential[i] = G * (f.phi + near.phi);
+        }
       }
-      cell_terms_total += members * list.cells;
-      pair_terms_total += members * (list.particles - 1);
-      interactions += members * (list.cells + list.particles - 1);
+      const double members_done = member_count;
+      cell_terms_total += members_done * list.cells;
+      pair_terms_total += members_done * (list.particles - 1);
+      interactions += members_done * (list.cells + list.particles - 1);
     }
   }
   const auto evaluated = static_cast<double>(targets ? targets->size() : n);
