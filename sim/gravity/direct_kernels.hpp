@@ -17,6 +17,15 @@ struct PairSum {
 };
 
 #if defined(__AVX512F__)
+// 1 / sqrt(r2) in eight lanes: AVX-512's 14-bit estimate and two Newton steps,
+// y <- y (3/2 - r2 y^2 / 2), to full double precision.
+inline __m512d inverse_sqrt(__m512d r2) {
+  const __m512d h = _mm512_mul_pd(_mm512_set1_pd(0.5), r2), three_halves = _mm512_set1_pd(1.5);
+  __m512d y = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), three_halves));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), three_halves));
+}
+
 // The eight lanes' partial sums added up; `sp` holds +m/r terms, the potential is their negative.
 inline PairSum lane_sums(__m512d sx, __m512d sy, __m512d sz, __m512d sp) {
   alignas(64) double lanes[4][8];
@@ -45,7 +54,6 @@ inline PairSum gather_pairs(const double* __restrict x, const double* __restrict
                             std::size_t count, std::size_t self, double px, double py, double pz,
                             double eps2) {
 #if defined(__AVX512F__)
-  const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
   const __m512d soft = _mm512_set1_pd(eps2), one = _mm512_set1_pd(1.0);
   const __m512d xi = _mm512_set1_pd(px), yi = _mm512_set1_pd(py), zi = _mm512_set1_pd(pz);
   __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
@@ -59,10 +67,7 @@ inline PairSum gather_pairs(const double* __restrict x, const double* __restrict
     // Masked-off lanes get r^2 = 1: finite, and their mass is zero.
     const __m512d r2 = _mm512_mask_blend_pd(
         k, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-    const __m512d h = _mm512_mul_pd(half, r2);
-    __m512d inv = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-    inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-    inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
+    const __m512d inv = inverse_sqrt(r2);
     const __m512d f = _mm512_mul_pd(mj, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
     sx = _mm512_fmadd_pd(f, dx, sx);
     sy = _mm512_fmadd_pd(f, dy, sy);
@@ -132,10 +137,7 @@ inline TwoPairSums gather_cells(const double* __restrict x, const double* __rest
       const __m512d dx = _mm512_sub_pd(o.x, cx), dy = _mm512_sub_pd(o.y, cy), dz = _mm512_sub_pd(o.z, cz);
       const __m512d r2 = _mm512_mask_blend_pd(
           k, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d h = _mm512_mul_pd(half, r2);
-      __m512d inv = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-      inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
+      const __m512d inv = inverse_sqrt(r2);
       const __m512d inv2 = _mm512_mul_pd(inv, inv);
       const __m512d inv3 = _mm512_mul_pd(inv, inv2);
       if (!quadrupole) {

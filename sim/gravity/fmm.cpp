@@ -1,5 +1,6 @@
 #include "sim/core/parallel.hpp"
 #include "sim/gravity/fmm.hpp"
+#include "sim/gravity/direct_kernels.hpp"
 
 #include <omp.h>
 
@@ -76,14 +77,7 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
                 const double* __restrict m, std::size_t a0, std::size_t a1, std::size_t b0,
                 std::size_t b1, double eps2, double* __restrict ax, double* __restrict ay,
                 double* __restrict az, double* __restrict phi) {
-  const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
   const __m512d soft = _mm512_set1_pd(eps2);
-  const auto inverse_distance = [&](__m512d r2) {
-    const __m512d h = _mm512_mul_pd(half, r2);
-    __m512d inv = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-    inv = _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-    return _mm512_mul_pd(inv, _mm512_fnmadd_pd(h, _mm512_mul_pd(inv, inv), three_halves));
-  };
   const auto add_sums = [&](std::size_t i, __m256d s) {
     alignas(32) double lanes[4];
     _mm256_store_pd(lanes, s);
@@ -106,9 +100,9 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
       const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
       const __m512d ex = _mm512_sub_pd(xj, xk), ey = _mm512_sub_pd(yj, yk), ez = _mm512_sub_pd(zj, zk);
-      const __m512d inv = inverse_distance(
+      const __m512d inv = inverse_sqrt(
           _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inw = inverse_distance(
+      const __m512d inw = inverse_sqrt(
           _mm512_fmadd_pd(ex, ex, _mm512_fmadd_pd(ey, ey, _mm512_fmadd_pd(ez, ez, soft))));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d inw3 = _mm512_mul_pd(inw, _mm512_mul_pd(inw, inw));
@@ -144,7 +138,7 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, y + j), yi);
       const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, z + j), zi);
       const __m512d mj = _mm512_maskz_loadu_pd(k, m + j);
-      const __m512d inv = inverse_distance(
+      const __m512d inv = inverse_sqrt(
           _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);
