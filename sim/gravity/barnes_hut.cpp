@@ -23,12 +23,8 @@ struct CellTable {
   std::vector<std::int32_t> first_child;  // -1: a leaf
   std::vector<std::uint32_t> child_count, begin, end;
 
-  std::vector<double>* doubles(int k) {
-    std::vector<double>* all[] = {&x, &y, &z, &opening2, &m, &qxx, &qxy, &qxz, &qyy, &qyz, &qzz};
-    return all[k];
-  }
   void resize(std::size_t count) {
-    for (int k = 0; k < 11; ++k) doubles(k)->resize(count);
+    for (auto* v : {&x, &y, &z, &opening2, &m, &qxx, &qxy, &qxz, &qyy, &qyz, &qzz}) v->resize(count);
     first_child.resize(count);
     child_count.resize(count);
     begin.resize(count);
@@ -159,7 +155,13 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
     cells.z[c] = mc.centre.z();
     cells.opening2[c] = opening * opening;
     cells.m[c] = mc.mass;
-    for (int k = 0; k < 6; ++k) (*cells.doubles(5 + k))[c] = mc.quadrupole[k];
+    const Sym2& q = mc.quadrupole;
+    cells.qxx[c] = q[0];
+    cells.qxy[c] = q[1];
+    cells.qxz[c] = q[2];
+    cells.qyy[c] = q[3];
+    cells.qyz[c] = q[4];
+    cells.qzz[c] = q[5];
     cells.first_child[c] = node.first_child;
     cells.child_count[c] = node.child_count;
     cells.begin[c] = node.begin;
