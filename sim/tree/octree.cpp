@@ -8,6 +8,8 @@
 
 #include "sim/tree/morton.hpp"
 
+#include <omp.h>
+
 namespace sphlab::tree {
 
 namespace {
@@ -37,26 +39,47 @@ Bounds bounding_box(std::span<const Vec3> positions) {
   return total;
 }
 
-// LSD radix sort of (key, index) pairs, 11-bit digits: six passes cover the 63-bit keys.
-void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& index) {
+// LSD radix sort of (key, index) pairs, 11-bit digits: six passes cover the 63-bit keys. Each
+// thread counts and scatters its own contiguous share; the write offsets run over (digit,
+// thread), so equal digits keep their order and every pass is stable, as LSD needs.
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& index,
+                std::vector<std::uint64_t>& keys_tmp, std::vector<std::uint32_t>& index_tmp) {
   constexpr int digit_bits = 11;
   constexpr std::size_t buckets = std::size_t{1} << digit_bits;
   const std::size_t n = keys.size();
-  std::vector<std::uint64_t> keys_tmp(n);
-  std::vector<std::uint32_t> index_tmp(n);
-  std::vector<std::size_t> count(buckets);
+  keys_tmp.resize(n);
+  index_tmp.resize(n);
+  const bool threaded = static_cast<std::ptrdiff_t>(n) > 16 * parallel_threshold;
+  std::vector<std::size_t> count(buckets * static_cast<std::size_t>(omp_get_max_threads()));
   for (int shift = 0; shift < 64; shift += digit_bits) {
-    std::fill(count.begin(), count.end(), 0);
-    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & (buckets - 1)];
-    if (std::any_of(count.begin(), count.end(), [n](std::size_t c) { return c == n; }))
-      continue;  // every key has the same digit here: the pass would not change the order
-    std::size_t running = 0;
-    for (auto& c : count) running += std::exchange(c, running);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t slot = count[(keys[i] >> shift) & (buckets - 1)]++;
-      keys_tmp[slot] = keys[i];
-      index_tmp[slot] = index[i];
+    bool all_alike = false;  // every key has the same digit here: the pass would change nothing
+#pragma omp parallel if (threaded)
+    {
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
+      std::size_t* mine = count.data() + t * buckets;
+      std::fill(mine, mine + buckets, 0);
+      for (std::size_t i = lo; i < hi; ++i) ++mine[(keys[i] >> shift) & (buckets - 1)];
+#pragma omp barrier
+#pragma omp single
+      {
+        std::size_t running = 0;
+        for (std::size_t b = 0; b < buckets; ++b) {
+          const std::size_t before = running;
+          for (std::size_t u = 0; u < threads; ++u)
+            running += std::exchange(count[u * buckets + b], running);
+          all_alike = all_alike || running - before == n;
+        }
+      }
+      if (!all_alike)
+        for (std::size_t i = lo; i < hi; ++i) {
+          const std::size_t slot = mine[(keys[i] >> shift) & (buckets - 1)]++;
+          keys_tmp[slot] = keys[i];
+          index_tmp[slot] = index[i];
+        }
     }
+    if (all_alike) continue;
     keys.swap(keys_tmp);
     index.swap(index_tmp);
   }
@@ -64,12 +87,13 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& in
 
 }  // namespace
 
-std::vector<std::uint32_t> Octree::build(std::span<const Vec3> positions, int leaf_size) {
+std::span<const std::uint32_t> Octree::build(std::span<const Vec3> positions, int leaf_size) {
   leaf_size_ = std::max(1, leaf_size);
   const std::size_t n = positions.size();
   nodes_.clear();
   leaves_.clear();
-  std::vector<std::uint32_t> order(n);
+  auto& order = order_;
+  order.resize(n);
   keys_.resize(n);
   if (n == 0) return order;
 
@@ -87,7 +111,7 @@ std::vector<std::uint32_t> Octree::build(std::span<const Vec3> positions, int le
                           static_cast<std::uint32_t>(grid.z()));
     order[i] = static_cast<std::uint32_t>(i);
   }
-  radix_sort(keys_, order);
+  radix_sort(keys_, order, scratch_keys_, scratch_order_);
 
   // Cells, depth first: a node's children are appended next to each other, then each child's
   // subtree in turn, so every subtree is a contiguous run of nodes (walks stay in cache) and
@@ -105,7 +129,8 @@ std::vector<std::uint32_t> Octree::build(std::span<const Vec3> positions, int le
             [this](std::uint32_t a, std::uint32_t b) { return nodes_[a].begin < nodes_[b].begin; });
 
   // Boxes from the points in their new order, read through the permutation.
-  std::vector<Vec3> sorted(n);
+  auto& sorted = scratch_positions_;
+  sorted.resize(n);
 #pragma omp parallel for schedule(static) if (count > parallel_threshold)
   for (std::ptrdiff_t k = 0; k < count; ++k) sorted[k] = positions[order[k]];
   compute_boxes(sorted);

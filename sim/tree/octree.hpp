@@ -27,10 +27,10 @@ class Octree {
     std::uint32_t count() const { return end - begin; }
   };
 
-  // Sorts the points along the Morton curve and builds the cells. Returns the order: sorted
-  // index k holds the point that was at order[k]. The caller must reorder its own arrays by
-  // it; every later call takes arrays in the new order.
-  std::vector<std::uint32_t> build(std::span<const Vec3> positions, int leaf_size = 16);
+  // Sorts the points along the Morton curve and builds the cells. Returns the order (valid
+  // until the next build): sorted index k holds the point that was at order[k]. The caller
+  // must reorder its own arrays by it; every later call takes arrays in the new order.
+  std::span<const std::uint32_t> build(std::span<const Vec3> positions, int leaf_size = 16);
 
   // Recomputes the bounding boxes for moved points without changing the cell structure.
   void refit(std::span<const Vec3> sorted_positions);
@@ -53,6 +53,12 @@ class Octree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint64_t> keys_;  // sorted Morton keys
+  std::vector<std::uint32_t> order_;  // what build() returns
+  // Kept between builds: allocating (and page-faulting) tens of megabytes afresh each step
+  // cost as much as the sort.
+  std::vector<std::uint64_t> scratch_keys_;
+  std::vector<std::uint32_t> scratch_order_;
+  std::vector<Vec3> scratch_positions_;
   int leaf_size_ = 16;
   double extent_ = 0;  // side of the root cube
 };
