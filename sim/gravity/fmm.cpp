@@ -209,11 +209,63 @@ struct alignas(64) WalkCell {
 };
 static_assert(sizeof(WalkCell) == 64);
 
+// The walk's cells once more, one array per quantity, so that the children of a cell (stored
+// next to each other) are tested against another cell in one eight-lane step.
+struct CellColumns {
+  std::vector<double> x, y, z, r_max, inverse_theta, count, leaf;  // leaf: 1 or 0
+
+  void resize(std::size_t cells) {
+    for (auto* v : {&x, &y, &z, &r_max, &inverse_theta, &count, &leaf}) v->resize(cells);
+  }
+};
+
+// What becomes of the pairs (first + k, o), for the `count` <= 8 children from `first` of a cell
+// split against cell o: bit k of `whole` if the pair interacts as two cells (the criterion of
+// DualWalk::mutual), of `direct` if it fails but is summed particle by particle; the rest are
+// split further.
+struct ChildVerdicts {
+  std::uint32_t whole, direct;
+};
+
+ChildVerdicts judge_children(const CellColumns& t, std::uint32_t first, std::uint32_t count,
+                             const WalkCell& o, unsigned direct_limit) {
+#if defined(__AVX512F__)
+  const __mmask8 k = __mmask8((1u << count) - 1);
+  const auto load = [&](const std::vector<double>& c) { return _mm512_maskz_loadu_pd(k, c.data() + first); };
+  const __m512d dx = _mm512_sub_pd(load(t.x), _mm512_set1_pd(o.x));
+  const __m512d dy = _mm512_sub_pd(load(t.y), _mm512_set1_pd(o.y));
+  const __m512d dz = _mm512_sub_pd(load(t.z), _mm512_set1_pd(o.z));
+  const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
+  // (maskz_max: GCC 12 warns about the unmasked form)
+  const __m512d reach = _mm512_mul_pd(
+      _mm512_add_pd(load(t.r_max), _mm512_set1_pd(o.r_max)),
+      _mm512_maskz_max_pd(0xff, load(t.inverse_theta), _mm512_set1_pd(o.inverse_theta)));
+  const __mmask8 whole = _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(reach, reach), d2, _CMP_LT_OQ);
+  __mmask8 direct = _mm512_mask_cmp_pd_mask(
+      k, _mm512_mul_pd(load(t.count), _mm512_set1_pd(o.count())), _mm512_set1_pd(direct_limit), _CMP_LE_OQ);
+  if (o.is_leaf()) direct |= _mm512_mask_cmp_pd_mask(k, load(t.leaf), _mm512_set1_pd(0.5), _CMP_GT_OQ);
+  return {whole, static_cast<std::uint32_t>(direct & ~whole & k)};
+#else
+  ChildVerdicts v{0, 0};
+  for (std::uint32_t j = 0; j < count; ++j) {
+    const std::uint32_t c = first + j;
+    const Vec3 d(t.x[c] - o.x, t.y[c] - o.y, t.z[c] - o.z);
+    const double reach = (t.r_max[c] + o.r_max) * std::max(t.inverse_theta[c], o.inverse_theta);
+    if (reach * reach < d.squaredNorm())
+      v.whole |= 1u << j;
+    else if ((t.leaf[c] > 0.5 && o.is_leaf()) || t.count[c] * o.count() <= direct_limit)
+      v.direct |= 1u << j;
+  }
+  return v;
+#endif
+}
+
 // The walk's copy of the particles (separate coordinate arrays, so the direct sums vectorise)
 // and of the cells; kept between evaluations with the workspace.
 struct Sources {
   std::vector<double> x, y, z, m;
   std::vector<WalkCell> cells;
+  CellColumns columns;
 };
 
 class DualWalk {
@@ -228,18 +280,29 @@ class DualWalk {
         y_(sources.y),
         z_(sources.z),
         m_(sources.m),
-        cells_(sources.cells) {
+        cells_(sources.cells),
+        columns_(sources.columns) {
     const double total = moments.empty() ? 0.0 : moments[0].mass;
     const auto& nodes = tree.nodes();
     const auto cell_count = static_cast<std::ptrdiff_t>(moments.size());
     sources.cells.resize(moments.size());
+    CellColumns& columns = sources.columns;
+    columns.resize(moments.size());
 #pragma omp parallel for schedule(static) if (cell_count > parallel_threshold)
     for (std::ptrdiff_t c = 0; c < cell_count; ++c) {
       const CellMoments& m = moments[c];
       const auto& node = nodes[c];
-      sources.cells[c] = {m.centre.x(), m.centre.y(), m.centre.z(), m.r_max,
+      const WalkCell cell{m.centre.x(), m.centre.y(), m.centre.z(), m.r_max,
                           1.0 / opening_angle(settings.theta, m.mass / total), 0.0,
                           node.begin, node.end, node.first_child, node.child_count};
+      sources.cells[c] = cell;
+      columns.x[c] = cell.x;
+      columns.y[c] = cell.y;
+      columns.z[c] = cell.z;
+      columns.r_max[c] = cell.r_max;
+      columns.inverse_theta[c] = cell.inverse_theta;
+      columns.count[c] = cell.count();
+      columns.leaf[c] = cell.is_leaf() ? 1.0 : 0.0;
     }
     const std::size_t n = position.size();
     sources.x.resize(n);
@@ -266,40 +329,52 @@ class DualWalk {
         mutual(node.first_child + k, node.first_child + l, acc);
   }
 
-  // Everything between two disjoint cells.
+  // Everything between two disjoint cells. A pair is judged when it is formed: it interacts as
+  // two cells when
+  //   (r_max(p) + r_max(q)) max(1 / theta(p), 1 / theta(q)) < |z_p - z_q|
+  // (the heavier cell's angle: its pull dominates the errors of both sides), is summed directly
+  // when both are leaves or N_p N_q <= direct_pair_limit, and is split otherwise; the stack
+  // holds the pairs to split.
   void mutual(std::uint32_t a, std::uint32_t b, Accumulator& acc) const {
     auto& stack = acc.stack;
-    stack.assign(1, {a, b});
+    stack.clear();
+    const WalkCell& na = cells_[a];
+    const WalkCell& nb = cells_[b];
+    const Vec3 d(na.x - nb.x, na.y - nb.y, na.z - nb.z);
+    const double reach = (na.r_max + nb.r_max) * std::max(na.inverse_theta, nb.inverse_theta);
+    if (reach * reach < d.squaredNorm())
+      cell_cell(a, b, d, acc);
+    else if ((na.is_leaf() && nb.is_leaf()) || na.count() * nb.count() <= direct_limit_)
+      direct_pair(na.begin, na.end, nb.begin, nb.end, acc);
+    else
+      stack.emplace_back(a, b);
     while (!stack.empty()) {
       const auto [p, q] = stack.back();
       stack.pop_back();
-      const WalkCell& np = cells_[p];
-      const WalkCell& nq = cells_[q];
-      const Vec3 d(np.x - nq.x, np.y - nq.y, np.z - nq.z);
-      // The heavier cell's angle: its pull dominates the errors of both sides.
-      const double reach = (np.r_max + nq.r_max) * std::max(np.inverse_theta, nq.inverse_theta);
-      if (reach * reach < d.squaredNorm()) {
-        cell_cell(p, q, d, acc);
-        continue;
-      }
-      if ((np.is_leaf() && nq.is_leaf()) || np.count() * nq.count() <= direct_limit_) {
-        direct_pair(np.begin, np.end, nq.begin, nq.end, acc);
-        continue;
-      }
       // Split the larger cell (the one whose size limits the criterion). A leaf that is the
       // larger one splits into its particles: its size would otherwise keep spoiling the
       // expansion the other cell's pieces send it.
-      if (np.r_max >= nq.r_max) {
-        if (np.is_leaf())
-          for (auto i = np.begin; i < np.end; ++i) particle_cell(i, q, acc);
-        else
-          for (std::uint32_t k = 0; k < np.child_count; ++k) stack.emplace_back(np.first_child + k, q);
-      } else {
-        if (nq.is_leaf())
-          for (auto i = nq.begin; i < nq.end; ++i) particle_cell(i, p, acc);
-        else
-          for (std::uint32_t k = 0; k < nq.child_count; ++k) stack.emplace_back(p, nq.first_child + k);
+      const bool split_p = cells_[p].r_max >= cells_[q].r_max;
+      const WalkCell& split = cells_[split_p ? p : q];
+      const std::uint32_t o = split_p ? q : p;
+      const WalkCell& other = cells_[o];
+      if (split.is_leaf()) {
+        for (auto i = split.begin; i < split.end; ++i) particle_cell(i, o, acc);
+        continue;
       }
+      const auto first = static_cast<std::uint32_t>(split.first_child);
+      const auto [whole, direct] = judge_children(columns_, first, split.child_count, other, direct_limit_);
+      for (std::uint32_t bits = whole; bits != 0; bits &= bits - 1) {
+        const std::uint32_t c = first + static_cast<std::uint32_t>(__builtin_ctz(bits));
+        cell_cell(c, o, Vec3(columns_.x[c] - other.x, columns_.y[c] - other.y, columns_.z[c] - other.z), acc);
+      }
+      for (std::uint32_t bits = direct; bits != 0; bits &= bits - 1) {
+        const WalkCell& child = cells_[first + static_cast<std::uint32_t>(__builtin_ctz(bits))];
+        direct_pair(child.begin, child.end, other.begin, other.end, acc);
+      }
+      const std::uint32_t rest = ((1u << split.child_count) - 1) & ~(whole | direct);
+      for (std::uint32_t bits = rest; bits != 0; bits &= bits - 1)
+        stack.emplace_back(first + static_cast<std::uint32_t>(__builtin_ctz(bits)), o);
     }
   }
 
@@ -375,6 +450,7 @@ class DualWalk {
   const std::vector<double>& z_;
   const std::vector<double>& m_;
   const std::vector<WalkCell>& cells_;
+  const CellColumns& columns_;
 };
 
 // Units of work for the threads: the self-interactions and sibling pairs a few levels down.
