@@ -38,17 +38,24 @@ struct Accumulator {
   }
 };
 
-// Dehnen (2002) eq. (13): theta(M) from theta^5 / (1 - theta)^2 = target, by bisection (the
-// left side rises monotonically from 0 to infinity on (0, 1)).
+// Dehnen (2002) eq. (13): theta(M) from theta^5 / (1 - theta)^2 = target, as the root of
+// h(t) = t^5 - target (1 - t)^2, which rises monotonically on (0, 1) from -target to 1: Newton
+// steps, kept inside the bracket that the signs of h have narrowed to (bisecting where a step
+// would leave it), to 1e-12. A few steps instead of the three dozen a bisection takes; the walk
+// needs it once per cell and evaluation.
 double opening_angle(double theta0, double mass_fraction) {
-  const auto f = [](double t) { return t * t * t * t * t / ((1 - t) * (1 - t)); };
-  const double target = f(theta0) * std::cbrt(1.0 / std::max(mass_fraction, 1e-300));
-  double lo = 0, hi = 1;
-  for (int it = 0; it < 36; ++it) {  // to 1.5e-11: far finer than a criterion needs
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) < target ? lo : hi) = mid;
+  const double target = std::pow(theta0, 5) / ((1 - theta0) * (1 - theta0)) *
+                        std::cbrt(1.0 / std::max(mass_fraction, 1e-300));
+  double lo = 0, hi = 1, t = theta0;  // the root is at least theta0: mass_fraction <= 1
+  for (int it = 0; it < 100; ++it) {
+    const double u = 1 - t;
+    const double h = t * t * t * t * t - target * u * u;
+    (h < 0 ? lo : hi) = t;
+    const double next = t - h / (5 * t * t * t * t + 2 * target * u);
+    if (std::abs(next - t) < 1e-12) return next;
+    t = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
-  return 0.5 * (lo + hi);
+  return t;
 }
 
 // Direct Plummer pairs between particles [a0, a1) and [b0, b1), each pair once for both sides
@@ -308,11 +315,14 @@ class DualWalk {
     sources.x.resize(n);
     sources.y.resize(n);
     sources.z.resize(n);
-    sources.m.assign(mass.begin(), mass.end());
-    for (std::size_t i = 0; i < n; ++i) {
+    sources.m.resize(n);
+    const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
       sources.x[i] = position[i].x();
       sources.y[i] = position[i].y();
       sources.z[i] = position[i].z();
+      sources.m[i] = mass[i];
     }
   }
 

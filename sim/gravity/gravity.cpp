@@ -35,13 +35,13 @@ GravityStats self_gravity(const Method& method, const tree::Octree& tree,
       return {static_cast<double>(position.size()) - 1.0};
     }
     GravityStats operator()(const BarnesHutSettings& settings) const {
-      workspace.moments = compute_moments(tree, position, mass);
+      compute_moments(tree, position, mass, workspace.moments);
       return barnes_hut_gravity(tree, workspace.moments, position, mass, settings, softening, G,
                                 acceleration, potential, targets);
     }
     GravityStats operator()(const FmmSettings& settings) const {
       if (targets) return (*this)(subset_walk);
-      workspace.moments = compute_moments(tree, position, mass);
+      compute_moments(tree, position, mass, workspace.moments);
       return fmm_gravity(tree, workspace.moments, position, mass, settings, softening, G,
                          acceleration, potential, workspace.fmm);
     }

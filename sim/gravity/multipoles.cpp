@@ -34,8 +34,15 @@ double farthest_corner(const Vec3& p, const Vec3& lo, const Vec3& hi) {
 
 std::vector<CellMoments> compute_moments(const tree::Octree& tree, std::span<const Vec3> position,
                                          std::span<const double> mass) {
+  std::vector<CellMoments> moments;
+  compute_moments(tree, position, mass, moments);
+  return moments;
+}
+
+void compute_moments(const tree::Octree& tree, std::span<const Vec3> position,
+                     std::span<const double> mass, std::vector<CellMoments>& moments) {
   const auto& nodes = tree.nodes();
-  std::vector<CellMoments> moments(nodes.size());
+  moments.assign(nodes.size(), CellMoments{});
   const auto& leaves = tree.leaves();
   const auto leaf_count = static_cast<std::ptrdiff_t>(leaves.size());
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(position.size()) > heavy_parallel_threshold)
@@ -77,7 +84,6 @@ std::vector<CellMoments> compute_moments(const tree::Octree& tree, std::span<con
     }
     m.r_max = std::min(reach, farthest_corner(m.centre, node.box_min, node.box_max));
   }
-  return moments;
 }
 
 void LocalExpansion::add(const LocalExpansion& o) {

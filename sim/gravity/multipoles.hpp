@@ -34,6 +34,10 @@ struct CellMoments {
 // parallel-axis theorem shifts a child's Q to the parent's centre). Arrays in tree order.
 std::vector<CellMoments> compute_moments(const tree::Octree& tree, std::span<const Vec3> position,
                                          std::span<const double> mass);
+// The same into `moments`, reusing its memory (a step's tree has about as many cells as the
+// last one's).
+void compute_moments(const tree::Octree& tree, std::span<const Vec3> position,
+                     std::span<const double> mass, std::vector<CellMoments>& moments);
 
 // Derivatives of the Plummer-softened Green's function psi(x) = (|x|^2 + eps^2)^(-1/2), the
 // potential of thesis eq. (41) per unit G m. With R^2 = |x|^2 + eps^2 and
