@@ -267,6 +267,50 @@ ChildVerdicts judge_children(const CellColumns& t, std::uint32_t first, std::uin
 #endif
 }
 
+// The Green's function derivatives of multipoles.hpp for the pairs (first + k, o) of up to eight
+// children, in eight lanes at once: the walk would otherwise wait on one inverse square root
+// after another.
+struct ChildGreens {
+  alignas(64) double x[8], y[8], z[8], g0[8], g1[8], g2[8], g3[8];
+
+  GreensDerivatives operator[](int k) const { return {g0[k], g1[k], g2[k], g3[k], Vec3(x[k], y[k], z[k])}; }
+};
+
+void children_greens(const CellColumns& t, std::uint32_t first, std::uint32_t count,
+                     const WalkCell& o, double eps2, ChildGreens& out) {
+#if defined(__AVX512F__)
+  const __mmask8 k = __mmask8((1u << count) - 1);
+  const auto load = [&](const std::vector<double>& c) { return _mm512_maskz_loadu_pd(k, c.data() + first); };
+  const __m512d dx = _mm512_sub_pd(load(t.x), _mm512_set1_pd(o.x));
+  const __m512d dy = _mm512_sub_pd(load(t.y), _mm512_set1_pd(o.y));
+  const __m512d dz = _mm512_sub_pd(load(t.z), _mm512_set1_pd(o.z));
+  const __m512d r2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, _mm512_set1_pd(eps2))));
+  const __m512d inv = inverse_sqrt(r2), inv2 = _mm512_mul_pd(inv, inv);
+  const __m512d g1 = _mm512_sub_pd(_mm512_setzero_pd(), _mm512_mul_pd(inv, inv2));  // -R^-3
+  const __m512d g2 = _mm512_mul_pd(_mm512_set1_pd(-3.0), _mm512_mul_pd(g1, inv2));   //  3 R^-5
+  const __m512d g3 = _mm512_mul_pd(_mm512_set1_pd(-5.0), _mm512_mul_pd(g2, inv2));   // -15 R^-7
+  _mm512_store_pd(out.x, dx);
+  _mm512_store_pd(out.y, dy);
+  _mm512_store_pd(out.z, dz);
+  _mm512_store_pd(out.g0, inv);
+  _mm512_store_pd(out.g1, g1);
+  _mm512_store_pd(out.g2, g2);
+  _mm512_store_pd(out.g3, g3);
+#else
+  for (std::uint32_t j = 0; j < count; ++j) {
+    const std::uint32_t c = first + j;
+    const GreensDerivatives g = greens_derivatives(Vec3(t.x[c] - o.x, t.y[c] - o.y, t.z[c] - o.z), eps2);
+    out.x[j] = g.x.x();
+    out.y[j] = g.x.y();
+    out.z[j] = g.x.z();
+    out.g0[j] = g.g0;
+    out.g1[j] = g.g1;
+    out.g2[j] = g.g2;
+    out.g3[j] = g.g3;
+  }
+#endif
+}
+
 // The walk's copy of the particles (separate coordinate arrays, so the direct sums vectorise)
 // and of the cells; kept between evaluations with the workspace.
 struct Sources {
@@ -353,7 +397,7 @@ class DualWalk {
     const Vec3 d(na.x - nb.x, na.y - nb.y, na.z - nb.z);
     const double reach = (na.r_max + nb.r_max) * std::max(na.inverse_theta, nb.inverse_theta);
     if (reach * reach < d.squaredNorm())
-      cell_cell(a, b, d, acc);
+      cell_cell(a, b, greens_derivatives(d, eps2_), acc);
     else if ((na.is_leaf() && nb.is_leaf()) || na.count() * nb.count() <= direct_limit_)
       direct_pair(na.begin, na.end, nb.begin, nb.end, acc);
     else
@@ -374,9 +418,13 @@ class DualWalk {
       }
       const auto first = static_cast<std::uint32_t>(split.first_child);
       const auto [whole, direct] = judge_children(columns_, first, split.child_count, other, direct_limit_);
-      for (std::uint32_t bits = whole; bits != 0; bits &= bits - 1) {
-        const std::uint32_t c = first + static_cast<std::uint32_t>(__builtin_ctz(bits));
-        cell_cell(c, o, Vec3(columns_.x[c] - other.x, columns_.y[c] - other.y, columns_.z[c] - other.z), acc);
+      if (whole != 0) {
+        ChildGreens greens;
+        children_greens(columns_, first, split.child_count, other, eps2_, greens);
+        for (std::uint32_t bits = whole; bits != 0; bits &= bits - 1) {
+          const int k = __builtin_ctz(bits);
+          cell_cell(first + static_cast<std::uint32_t>(k), o, greens[k], acc);
+        }
       }
       for (std::uint32_t bits = direct; bits != 0; bits &= bits - 1) {
         const WalkCell& child = cells_[first + static_cast<std::uint32_t>(__builtin_ctz(bits))];
@@ -424,9 +472,9 @@ class DualWalk {
   }
 
  private:
-  void cell_cell(std::uint32_t p, std::uint32_t q, const Vec3& d, Accumulator& acc) const {
-    // One set of Green's function derivatives serves both directions: odd orders change sign.
-    const GreensDerivatives g = greens_derivatives(d, eps2_);
+  // One set of Green's function derivatives (at x = z_p - z_q) serves both directions: odd orders
+  // change sign.
+  void cell_cell(std::uint32_t p, std::uint32_t q, const GreensDerivatives& g, Accumulator& acc) const {
     add_mutual_expansions(acc.cells[p], acc.cells[q], g, moments_[p].mass, moments_[p].quadrupole,
                           moments_[q].mass, moments_[q].quadrupole);
     acc.interactions += 2;
