@@ -229,13 +229,18 @@ struct CellColumns {
 // What becomes of the pairs (first + k, o), for the `count` <= 8 children from `first` of a cell
 // split against cell o: bit k of `whole` if the pair interacts as two cells (the criterion of
 // DualWalk::mutual), of `direct` if it fails but is summed particle by particle; the rest are
-// split further.
+// split further. For the whole ones, the Green's function derivatives of multipoles.hpp at
+// x = z_(first + k) - z_o, formed in eight lanes at once: the walk would otherwise wait on one
+// inverse square root after another.
 struct ChildVerdicts {
   std::uint32_t whole, direct;
+  alignas(64) double x[8], y[8], z[8], g0[8], g1[8], g2[8], g3[8];
+
+  GreensDerivatives greens(int k) const { return {g0[k], g1[k], g2[k], g3[k], Vec3(x[k], y[k], z[k])}; }
 };
 
-ChildVerdicts judge_children(const CellColumns& t, std::uint32_t first, std::uint32_t count,
-                             const WalkCell& o, unsigned direct_limit) {
+void judge_children(const CellColumns& t, std::uint32_t first, std::uint32_t count,
+                    const WalkCell& o, unsigned direct_limit, double eps2, ChildVerdicts& v) {
 #if defined(__AVX512F__)
   const __mmask8 k = __mmask8((1u << count) - 1);
   const auto load = [&](const std::vector<double>& c) { return _mm512_maskz_loadu_pd(k, c.data() + first); };
@@ -251,62 +256,40 @@ ChildVerdicts judge_children(const CellColumns& t, std::uint32_t first, std::uin
   __mmask8 direct = _mm512_mask_cmp_pd_mask(
       k, _mm512_mul_pd(load(t.count), _mm512_set1_pd(o.count())), _mm512_set1_pd(direct_limit), _CMP_LE_OQ);
   if (o.is_leaf()) direct |= _mm512_mask_cmp_pd_mask(k, load(t.leaf), _mm512_set1_pd(0.5), _CMP_GT_OQ);
-  return {whole, static_cast<std::uint32_t>(direct & ~whole & k)};
+  v.whole = whole;
+  v.direct = static_cast<std::uint32_t>(direct & ~whole & k);
+  if (whole == 0) return;
+  const __m512d inv = inverse_sqrt(_mm512_add_pd(d2, _mm512_set1_pd(eps2)));
+  const __m512d inv2 = _mm512_mul_pd(inv, inv);
+  const __m512d g1 = _mm512_sub_pd(_mm512_setzero_pd(), _mm512_mul_pd(inv, inv2));  // -R^-3
+  const __m512d g2 = _mm512_mul_pd(_mm512_set1_pd(-3.0), _mm512_mul_pd(g1, inv2));   //  3 R^-5
+  const __m512d g3 = _mm512_mul_pd(_mm512_set1_pd(-5.0), _mm512_mul_pd(g2, inv2));   // -15 R^-7
+  _mm512_store_pd(v.x, dx);
+  _mm512_store_pd(v.y, dy);
+  _mm512_store_pd(v.z, dz);
+  _mm512_store_pd(v.g0, inv);
+  _mm512_store_pd(v.g1, g1);
+  _mm512_store_pd(v.g2, g2);
+  _mm512_store_pd(v.g3, g3);
 #else
-  ChildVerdicts v{0, 0};
+  v.whole = v.direct = 0;
   for (std::uint32_t j = 0; j < count; ++j) {
     const std::uint32_t c = first + j;
     const Vec3 d(t.x[c] - o.x, t.y[c] - o.y, t.z[c] - o.z);
     const double reach = (t.r_max[c] + o.r_max) * std::max(t.inverse_theta[c], o.inverse_theta);
-    if (reach * reach < d.squaredNorm())
+    if (reach * reach < d.squaredNorm()) {
       v.whole |= 1u << j;
-    else if ((t.leaf[c] > 0.5 && o.is_leaf()) || t.count[c] * o.count() <= direct_limit)
+      const GreensDerivatives g = greens_derivatives(d, eps2);
+      v.x[j] = d.x();
+      v.y[j] = d.y();
+      v.z[j] = d.z();
+      v.g0[j] = g.g0;
+      v.g1[j] = g.g1;
+      v.g2[j] = g.g2;
+      v.g3[j] = g.g3;
+    } else if ((t.leaf[c] > 0.5 && o.is_leaf()) || t.count[c] * o.count() <= direct_limit) {
       v.direct |= 1u << j;
-  }
-  return v;
-#endif
-}
-
-// The Green's function derivatives of multipoles.hpp for the pairs (first + k, o) of up to eight
-// children, in eight lanes at once: the walk would otherwise wait on one inverse square root
-// after another.
-struct ChildGreens {
-  alignas(64) double x[8], y[8], z[8], g0[8], g1[8], g2[8], g3[8];
-
-  GreensDerivatives operator[](int k) const { return {g0[k], g1[k], g2[k], g3[k], Vec3(x[k], y[k], z[k])}; }
-};
-
-void children_greens(const CellColumns& t, std::uint32_t first, std::uint32_t count,
-                     const WalkCell& o, double eps2, ChildGreens& out) {
-#if defined(__AVX512F__)
-  const __mmask8 k = __mmask8((1u << count) - 1);
-  const auto load = [&](const std::vector<double>& c) { return _mm512_maskz_loadu_pd(k, c.data() + first); };
-  const __m512d dx = _mm512_sub_pd(load(t.x), _mm512_set1_pd(o.x));
-  const __m512d dy = _mm512_sub_pd(load(t.y), _mm512_set1_pd(o.y));
-  const __m512d dz = _mm512_sub_pd(load(t.z), _mm512_set1_pd(o.z));
-  const __m512d r2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, _mm512_set1_pd(eps2))));
-  const __m512d inv = inverse_sqrt(r2), inv2 = _mm512_mul_pd(inv, inv);
-  const __m512d g1 = _mm512_sub_pd(_mm512_setzero_pd(), _mm512_mul_pd(inv, inv2));  // -R^-3
-  const __m512d g2 = _mm512_mul_pd(_mm512_set1_pd(-3.0), _mm512_mul_pd(g1, inv2));   //  3 R^-5
-  const __m512d g3 = _mm512_mul_pd(_mm512_set1_pd(-5.0), _mm512_mul_pd(g2, inv2));   // -15 R^-7
-  _mm512_store_pd(out.x, dx);
-  _mm512_store_pd(out.y, dy);
-  _mm512_store_pd(out.z, dz);
-  _mm512_store_pd(out.g0, inv);
-  _mm512_store_pd(out.g1, g1);
-  _mm512_store_pd(out.g2, g2);
-  _mm512_store_pd(out.g3, g3);
-#else
-  for (std::uint32_t j = 0; j < count; ++j) {
-    const std::uint32_t c = first + j;
-    const GreensDerivatives g = greens_derivatives(Vec3(t.x[c] - o.x, t.y[c] - o.y, t.z[c] - o.z), eps2);
-    out.x[j] = g.x.x();
-    out.y[j] = g.x.y();
-    out.z[j] = g.x.z();
-    out.g0[j] = g.g0;
-    out.g1[j] = g.g1;
-    out.g2[j] = g.g2;
-    out.g3[j] = g.g3;
+    }
   }
 #endif
 }
@@ -417,14 +400,12 @@ class DualWalk {
         continue;
       }
       const auto first = static_cast<std::uint32_t>(split.first_child);
-      const auto [whole, direct] = judge_children(columns_, first, split.child_count, other, direct_limit_);
-      if (whole != 0) {
-        ChildGreens greens;
-        children_greens(columns_, first, split.child_count, other, eps2_, greens);
-        for (std::uint32_t bits = whole; bits != 0; bits &= bits - 1) {
-          const int k = __builtin_ctz(bits);
-          cell_cell(first + static_cast<std::uint32_t>(k), o, greens[k], acc);
-        }
+      ChildVerdicts verdicts;
+      judge_children(columns_, first, split.child_count, other, direct_limit_, eps2_, verdicts);
+      const std::uint32_t whole = verdicts.whole, direct = verdicts.direct;
+      for (std::uint32_t bits = whole; bits != 0; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        cell_cell(first + static_cast<std::uint32_t>(k), o, verdicts.greens(k), acc);
       }
       for (std::uint32_t bits = direct; bits != 0; bits &= bits - 1) {
         const WalkCell& child = cells_[first + static_cast<std::uint32_t>(__builtin_ctz(bits))];
