@@ -26,6 +26,18 @@ inline __m512d inverse_sqrt(__m512d r2) {
   return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), three_halves));
 }
 
+// 1 / sqrt(r2) in eight lanes to a relative 6e-13 in five operations instead of seven: the
+// 14-bit estimate y0 and one third-order step, y = y0 (1 + e/2 + 3e^2/8) with e = 1 - r2 y0^2
+// (|e| < 1.3e-4, so the first omitted term, 5e^3/16, is below 6e-13). For the FMM's near field,
+// whose force errors are 1e-3 and whose pair terms stay exactly antisymmetric whatever their
+// rounding; the reference sums keep the full-precision form above.
+inline __m512d inverse_sqrt_6e13(__m512d r2) {
+  const __m512d y = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
+  const __m512d e = _mm512_fnmadd_pd(r2, _mm512_mul_pd(y, y), _mm512_set1_pd(1.0));
+  const __m512d series = _mm512_fmadd_pd(e, _mm512_set1_pd(0.375), _mm512_set1_pd(0.5));
+  return _mm512_fmadd_pd(_mm512_mul_pd(y, e), series, y);
+}
+
 // The eight lanes' partial sums added up; `sp` holds +m/r terms, the potential is their negative.
 inline PairSum lane_sums(__m512d sx, __m512d sy, __m512d sz, __m512d sp) {
   alignas(64) double lanes[4][8];

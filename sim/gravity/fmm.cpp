@@ -107,9 +107,9 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
       const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
       const __m512d ex = _mm512_sub_pd(xj, xk), ey = _mm512_sub_pd(yj, yk), ez = _mm512_sub_pd(zj, zk);
-      const __m512d inv = inverse_sqrt(
+      const __m512d inv = inverse_sqrt_6e13(
           _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inw = inverse_sqrt(
+      const __m512d inw = inverse_sqrt_6e13(
           _mm512_fmadd_pd(ex, ex, _mm512_fmadd_pd(ey, ey, _mm512_fmadd_pd(ez, ez, soft))));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d inw3 = _mm512_mul_pd(inw, _mm512_mul_pd(inw, inw));
@@ -145,7 +145,7 @@ void pair_block(const double* __restrict x, const double* __restrict y, const do
       const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, y + j), yi);
       const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, z + j), zi);
       const __m512d mj = _mm512_maskz_loadu_pd(k, m + j);
-      const __m512d inv = inverse_sqrt(
+      const __m512d inv = inverse_sqrt_6e13(
           _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
       const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
       const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);

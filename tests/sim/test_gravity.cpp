@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "random_sets.hpp"
+#include "sim/gravity/direct_kernels.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/gravity/multipoles.hpp"
 #include "sim/ic/distributions.hpp"
@@ -55,6 +57,34 @@ double momentum_violation(const Field& f, const Particles& p) {
     scale += p.mass[i] * f.acceleration[i].norm();
   }
   return net.norm() / scale;
+}
+
+// The vector inverse square roots hold the accuracy their comments state, over squared
+// distances from 1e-12 to 1e12 (log-uniform): the full form to a few units in the last place
+// (two Newton steps from 14 bits: 1.5 (1.5 2^-14^2)^2 = 5e-17, plus rounding), the near-field
+// form below 6e-13 (5 e^3 / 16 with |e| <= 2^-13 + 2^-28).
+TEST(Gravity, InverseSquareRootsMeetTheirStatedAccuracy) {
+#if defined(__AVX512F__)
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> exponent(-12.0, 12.0);
+  double worst_full = 0, worst_near = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    alignas(64) double r2[8], full[8], near[8];
+    for (double& v : r2) v = std::pow(10.0, exponent(random));
+    _mm512_store_pd(full, inverse_sqrt(_mm512_load_pd(r2)));
+    _mm512_store_pd(near, inverse_sqrt_6e13(_mm512_load_pd(r2)));
+    for (int l = 0; l < 8; ++l) {
+      const long double exact = 1.0L / std::sqrt(static_cast<long double>(r2[l]));
+      worst_full = std::max(worst_full, static_cast<double>(std::abs(full[l] - exact) / exact));
+      worst_near = std::max(worst_near, static_cast<double>(std::abs(near[l] - exact) / exact));
+    }
+  }
+  EXPECT_LT(worst_full, 4e-16);
+  EXPECT_LT(worst_near, 6e-13);
+  EXPECT_GT(worst_near, 1e-15);  // the near form really is the cheaper, shorter one
+#else
+  GTEST_SKIP() << "the vector forms exist only with AVX-512";
+#endif
 }
 
 // The fused mutual form of a cell-cell interaction gives each side what the one-sided form
