@@ -16,14 +16,6 @@ Sym2 outer(const Vec3& v, double weight) {
           weight * v.y() * v.y(), weight * v.y() * v.z(), weight * v.z() * v.z()};
 }
 
-double trace(const Sym2& q) { return q[XX] + q[YY] + q[ZZ]; }
-
-Vec3 times(const Sym2& q, const Vec3& v) {
-  return {q[XX] * v.x() + q[XY] * v.y() + q[XZ] * v.z(),
-          q[XY] * v.x() + q[YY] * v.y() + q[YZ] * v.z(),
-          q[XZ] * v.x() + q[YZ] * v.y() + q[ZZ] * v.z()};
-}
-
 // Largest distance from p to a corner of the box: bounds the distance to anything inside.
 double farthest_corner(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   const Vec3 far = (p - lo).cwiseAbs().cwiseMax((hi - p).cwiseAbs());
@@ -160,37 +152,6 @@ void add_expansion_from_cell(LocalExpansion& e, const GreensDerivatives& d, doub
   c3[YYZ] += m3 * y * y * z + m2 * z;
   c3[YZZ] += m3 * y * z * z + m2 * y;
   c3[ZZZ] += m3 * z * z * z + 3 * m2 * z;
-}
-
-void add_mutual_expansions(LocalExpansion& a, LocalExpansion& b, const GreensDerivatives& d,
-                           double mass_a, const Sym2& q_a, double mass_b, const Sym2& q_b) {
-  const double x = d.x.x(), y = d.x.y(), z = d.x.z();
-  // Orders 0 and 1 carry the sources' quadrupoles: one side each.
-  const auto low_orders = [&](LocalExpansion& e, double mass, const Sym2& q, double sign) {
-    const Vec3 qx = times(q, d.x);
-    const double xqx = d.x.dot(qx), tr = trace(q);
-    e.c0 -= mass * d.g0 + 0.5 * (d.g2 * xqx + d.g1 * tr);
-    e.c1 -= sign * (mass * d.g1 * d.x + 0.5 * (d.g3 * xqx * d.x + d.g2 * (2.0 * qx + tr * d.x)));
-  };
-  low_orders(a, mass_b, q_b, 1.0);
-  low_orders(b, mass_a, q_a, -1.0);
-  // Orders 2 and 3 per unit source mass: -d2psi and -d3psi at x (d3psi is odd in x).
-  const double g2 = d.g2, g1 = d.g1, g3 = d.g3;
-  const double t2[6] = {-(g2 * x * x + g1), -g2 * x * y, -g2 * x * z,
-                        -(g2 * y * y + g1), -g2 * y * z, -(g2 * z * z + g1)};
-  const double t3[10] = {-(g3 * x * x * x + 3 * g2 * x), -(g3 * x * x * y + g2 * y),
-                         -(g3 * x * x * z + g2 * z),     -(g3 * x * y * y + g2 * x),
-                         -g3 * x * y * z,                -(g3 * x * z * z + g2 * x),
-                         -(g3 * y * y * y + 3 * g2 * y), -(g3 * y * y * z + g2 * z),
-                         -(g3 * y * z * z + g2 * y),     -(g3 * z * z * z + 3 * g2 * z)};
-  for (int k = 0; k < 6; ++k) {
-    a.c2[k] += mass_b * t2[k];
-    b.c2[k] += mass_a * t2[k];
-  }
-  for (int k = 0; k < 10; ++k) {
-    a.c3[k] += mass_b * t3[k];
-    b.c3[k] -= mass_a * t3[k];
-  }
 }
 
 Vec3 cell_acceleration(const GreensDerivatives& d, double mass, const Sym2* q) {

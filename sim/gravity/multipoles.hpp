@@ -20,6 +20,14 @@ using Sym2 = std::array<double, 6>;
 // (xxx, xxy, xxz, xyy, xyz, xzz, yyy, yyz, yzz, zzz).
 using Sym3 = std::array<double, 10>;
 
+inline double trace(const Sym2& q) { return q[0] + q[3] + q[5]; }
+
+// q v for a symmetric q.
+inline Vec3 times(const Sym2& q, const Vec3& v) {
+  return {q[0] * v.x() + q[1] * v.y() + q[2] * v.z(), q[1] * v.x() + q[3] * v.y() + q[4] * v.z(),
+          q[2] * v.x() + q[4] * v.y() + q[5] * v.z()};
+}
+
 // The moments of a cell about its centre of mass z: mass M, second moment
 // Q_ij = sum m (x - z)_i (x - z)_j (not trace-free; the dipole vanishes about z), and r_max, the
 // largest distance of one of its particles from z (Dehnen 2002's cell size for the MAC).
@@ -107,8 +115,36 @@ void add_expansion_from_cell(LocalExpansion& target, const GreensDerivatives& d,
 // as two add_expansion_from_cell() calls (the second with x -> -x), but the second- and
 // third-order tensors, which differ between the two sides only by the source mass and, at odd
 // order, the sign, are formed once.
-void add_mutual_expansions(LocalExpansion& a, LocalExpansion& b, const GreensDerivatives& d,
-                           double mass_a, const Sym2& q_a, double mass_b, const Sym2& q_b);
+inline void add_mutual_expansions(LocalExpansion& a, LocalExpansion& b, const GreensDerivatives& d,
+                                  double mass_a, const Sym2& q_a, double mass_b, const Sym2& q_b) {
+  const double x = d.x.x(), y = d.x.y(), z = d.x.z();
+  // Orders 0 and 1 carry the sources' quadrupoles: one side each.
+  const auto low_orders = [&](LocalExpansion& e, double mass, const Sym2& q, double sign) {
+    const Vec3 qx = times(q, d.x);
+    const double xqx = d.x.dot(qx), tr = trace(q);
+    e.c0 -= mass * d.g0 + 0.5 * (d.g2 * xqx + d.g1 * tr);
+    e.c1 -= sign * (mass * d.g1 * d.x + 0.5 * (d.g3 * xqx * d.x + d.g2 * (2.0 * qx + tr * d.x)));
+  };
+  low_orders(a, mass_b, q_b, 1.0);
+  low_orders(b, mass_a, q_a, -1.0);
+  // Orders 2 and 3 per unit source mass: -d2psi and -d3psi at x (d3psi is odd in x).
+  const double g2 = d.g2, g1 = d.g1, g3 = d.g3;
+  const double t2[6] = {-(g2 * x * x + g1), -g2 * x * y, -g2 * x * z,
+                        -(g2 * y * y + g1), -g2 * y * z, -(g2 * z * z + g1)};
+  const double t3[10] = {-(g3 * x * x * x + 3 * g2 * x), -(g3 * x * x * y + g2 * y),
+                         -(g3 * x * x * z + g2 * z),     -(g3 * x * y * y + g2 * x),
+                         -g3 * x * y * z,                -(g3 * x * z * z + g2 * x),
+                         -(g3 * y * y * y + 3 * g2 * y), -(g3 * y * y * z + g2 * z),
+                         -(g3 * y * z * z + g2 * y),     -(g3 * z * z * z + 3 * g2 * z)};
+  for (int k = 0; k < 6; ++k) {
+    a.c2[k] += mass_b * t2[k];
+    b.c2[k] += mass_a * t2[k];
+  }
+  for (int k = 0; k < 10; ++k) {
+    a.c3[k] += mass_b * t3[k];
+    b.c3[k] -= mass_a * t3[k];
+  }
+}
 
 // Acceleration (per unit G) a particle at separation x from a cell's centre feels: monopole,
 // plus the quadrupole term -(1/2) Q:d3psi when asked (Barnes-Hut).
