@@ -30,7 +30,8 @@ inline __m512d inverse_sqrt(__m512d r2) {
 // 14-bit estimate y0 and one third-order step, y = y0 (1 + e/2 + 3e^2/8) with e = 1 - r2 y0^2
 // (|e| < 1.3e-4, so the first omitted term, 5e^3/16, is below 6e-13). For the FMM's near field,
 // whose force errors are 1e-3 and whose pair terms stay exactly antisymmetric whatever their
-// rounding; the reference sums keep the full-precision form above.
+// rounding, and for Barnes-Hut's cell terms; direct summation, the reference, and Barnes-Hut's
+// particle pairs keep the full-precision form above.
 inline __m512d inverse_sqrt_6e13(__m512d r2) {
   const __m512d y = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
   const __m512d e = _mm512_fnmadd_pd(r2, _mm512_mul_pd(y, y), _mm512_set1_pd(1.0));
@@ -107,7 +108,9 @@ inline PairSum gather_pairs(const double* __restrict x, const double* __restrict
 // The pull of multipole sources [0, count) (centre x, y, z, mass m, second moments qxx..qzz)
 // on the points p and p2 (the same list serves two particles, so each load serves both):
 // monopole, plus quadrupole when asked; the formulas of cell_acceleration() and
-// cell_potential() in multipoles.hpp, eight cells at a time, inverse distance as above. With
+// cell_potential() in multipoles.hpp, eight cells at a time, the inverse distance to 6e-13 (the
+// multipole terms carry the method's 1e-4-level truncation error; with every cell opened, as
+// theta -> 0, only the full-precision pair sums remain). With
 // R^-1 = i, g1 = -i^3, g2 = 3 i^5 and g3 = -15 i^7 they factor as
 //   a   = -i^3 [(M - 1.5 i^2 tr Q + 7.5 i^4 d.Qd) d - 3 i^2 Qd]
 //   phi = -i   [M + i^2 (1.5 i^2 d.Qd - 0.5 tr Q)]      (d = p - centre),
@@ -149,7 +152,7 @@ inline TwoPairSums gather_cells(const double* __restrict x, const double* __rest
       const __m512d dx = _mm512_sub_pd(o.x, cx), dy = _mm512_sub_pd(o.y, cy), dz = _mm512_sub_pd(o.z, cz);
       const __m512d r2 = _mm512_mask_blend_pd(
           k, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inv = inverse_sqrt(r2);
+      const __m512d inv = inverse_sqrt_6e13(r2);
       const __m512d inv2 = _mm512_mul_pd(inv, inv);
       const __m512d inv3 = _mm512_mul_pd(inv, inv2);
       if (!quadrupole) {
