@@ -9,7 +9,7 @@ writes to OUT:
   momentum.csv, momentum.png   total momentum per unit mass over 200 steps, per method
 Usage (from the repository root, after ./setup.sh run or test):
   sim/gravity/make_charts.py [--sphlab build/sphlab] [--out output/gravity] [--quick]
---quick stops at 1e5 particles. The full run takes about a quarter of an hour on two cores.
+--quick stops at 1e5 particles. The full run takes about three minutes on two cores.
 """
 import argparse
 import csv
