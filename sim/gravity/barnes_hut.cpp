@@ -228,7 +228,7 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
         for (std::uint32_t rest = ~use & ((1u << count) - 1); rest != 0; rest &= rest - 1)
           open(first + static_cast<std::uint32_t>(__builtin_ctz(rest)));
       }
-      // The group's targets, two at a time through the cell list (an odd one out is paired
+      // The group's targets, two at a time through both lists (an odd one out is paired
       // with itself and written once).
       members.clear();
       for (auto i = group.begin; i < group.end; ++i)
@@ -240,15 +240,18 @@ GravityStats barnes_hut_gravity(const tree::Octree& tree, std::span<const CellMo
             list.x.data(), list.y.data(), list.z.data(), list.m.data(), list.qxx.data(),
             list.qxy.data(), list.qxz.data(), list.qyy.data(), list.qyz.data(), list.qzz.data(),
             list.cells, position[pair[0]], position[pair[1]], eps2, settings.quadrupole);
+        const TwoPairSums near = gather_pairs(
+            list.px.data(), list.py.data(), list.pz.data(), list.pm.data(), list.particles,
+            list.own_offset + (pair[0] - group.begin), list.own_offset + (pair[1] - group.begin),
+            position[pair[0]], position[pair[1]], eps2);
         const PairSum* far_of[2] = {&far.first, &far.second};
+        const PairSum* near_of[2] = {&near.first, &near.second};
         for (std::uint32_t o = 0; o < std::min(2u, member_count - k); ++o) {
           const std::uint32_t i = pair[o];
           const PairSum& f = *far_of[o];
-          const PairSum near = gather_pairs(list.px.data(), list.py.data(), list.pz.data(),
-                                            list.pm.data(), list.particles,
-                                            list.own_offset + (i - group.begin), xs[i], ys[i], zs[i], eps2);
-          acceleration[i] += G * Vec3(f.ax + near.ax, f.ay + near.ay, f.az + near.az);
-          potential[i] = G * (f.phi + near.phi);
+          const PairSum& d = *near_of[o];
+          acceleration[i] += G * Vec3(f.ax + d.ax, f.ay + d.ay, f.az + d.az);
+          potential[i] = G * (f.phi + d.phi);
         }
       }
       const double members_done = member_count;

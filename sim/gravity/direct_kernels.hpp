@@ -57,51 +57,72 @@ inline PairSum lane_sums(__m512d sx, __m512d sy, __m512d sz, __m512d sp) {
 }
 #endif
 
-// The pull of sources [0, count) on the point p, skipping the source at index `self` (pass
-// count or more to skip none). The inverse distance starts from AVX-512's rsqrt14 estimate
-// (14 bits) and takes two Newton steps, y <- y (3/2 - r^2 y^2 / 2), to full double precision:
-// far cheaper than a square root and a division. Without AVX-512 the compiler's vector square
-// root and division are used.
-inline PairSum gather_pairs(const double* __restrict x, const double* __restrict y,
-                            const double* __restrict z, const double* __restrict m,
-                            std::size_t count, std::size_t self, double px, double py, double pz,
-                            double eps2) {
+// Sums for two target points at once.
+struct TwoPairSums {
+  PairSum first, second;
+};
+
+// The pull of sources [0, count) on the points p and p2, skipping for each the source at index
+// `self` and `self2` (pass count or more to skip none); each load of a source serves both. The
+// inverse distance starts from AVX-512's rsqrt14 estimate (14 bits) and takes two Newton steps,
+// y <- y (3/2 - r^2 y^2 / 2), to full double precision: far cheaper than a square root and a
+// division. Without AVX-512 the compiler's vector square root and division are used.
+inline TwoPairSums gather_pairs(const double* __restrict x, const double* __restrict y,
+                                const double* __restrict z, const double* __restrict m,
+                                std::size_t count, std::size_t self, std::size_t self2,
+                                const Vec3& p, const Vec3& p2, double eps2) {
 #if defined(__AVX512F__)
   const __m512d soft = _mm512_set1_pd(eps2), one = _mm512_set1_pd(1.0);
-  const __m512d xi = _mm512_set1_pd(px), yi = _mm512_set1_pd(py), zi = _mm512_set1_pd(pz);
-  __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
+  struct Target {
+    __m512d x, y, z, sx, sy, sz, sp;
+    std::size_t self;
+  };
+  const __m512d zero = _mm512_setzero_pd();
+  Target t[2] = {{_mm512_set1_pd(p.x()), _mm512_set1_pd(p.y()), _mm512_set1_pd(p.z()), zero, zero, zero, zero, self},
+                 {_mm512_set1_pd(p2.x()), _mm512_set1_pd(p2.y()), _mm512_set1_pd(p2.z()), zero, zero, zero, zero, self2}};
   for (std::size_t j = 0; j < count; j += 8) {
-    __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
-    if (self >= j && self < j + 8) k &= __mmask8(~(1u << (self - j)));
-    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, x + j), xi);
-    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, y + j), yi);
-    const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, z + j), zi);
-    const __m512d mj = _mm512_maskz_loadu_pd(k, m + j);
-    // Masked-off lanes get r^2 = 1: finite, and their mass is zero.
-    const __m512d r2 = _mm512_mask_blend_pd(
-        k, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-    const __m512d inv = inverse_sqrt(r2);
-    const __m512d f = _mm512_mul_pd(mj, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
-    sx = _mm512_fmadd_pd(f, dx, sx);
-    sy = _mm512_fmadd_pd(f, dy, sy);
-    sz = _mm512_fmadd_pd(f, dz, sz);
-    sp = _mm512_fmadd_pd(mj, inv, sp);
+    const __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
+    const __m512d xj = _mm512_maskz_loadu_pd(k, x + j), yj = _mm512_maskz_loadu_pd(k, y + j);
+    const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
+    for (Target& o : t) {
+      __mmask8 ko = k;
+      if (o.self >= j && o.self < j + 8) ko &= __mmask8(~(1u << (o.self - j)));
+      const __m512d dx = _mm512_sub_pd(xj, o.x), dy = _mm512_sub_pd(yj, o.y), dz = _mm512_sub_pd(zj, o.z);
+      const __m512d mo = _mm512_maskz_mov_pd(ko, mj);
+      // Masked-off lanes get r^2 = 1: finite, and their mass is zero.
+      const __m512d r2 = _mm512_mask_blend_pd(
+          ko, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
+      const __m512d inv = inverse_sqrt(r2);
+      const __m512d f = _mm512_mul_pd(mo, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
+      o.sx = _mm512_fmadd_pd(f, dx, o.sx);
+      o.sy = _mm512_fmadd_pd(f, dy, o.sy);
+      o.sz = _mm512_fmadd_pd(f, dz, o.sz);
+      o.sp = _mm512_fmadd_pd(mo, inv, o.sp);
+    }
   }
-  return lane_sums(sx, sy, sz, sp);
+  return {lane_sums(t[0].sx, t[0].sy, t[0].sz, t[0].sp), lane_sums(t[1].sx, t[1].sy, t[1].sz, t[1].sp)};
 #else
-  double ax = 0, ay = 0, az = 0, phi = 0;
+  TwoPairSums out;
+  PairSum* sums[2] = {&out.first, &out.second};
+  const Vec3* points[2] = {&p, &p2};
+  const std::size_t selves[2] = {self, self2};
+  for (int o = 0; o < 2; ++o) {
+    const double px = points[o]->x(), py = points[o]->y(), pz = points[o]->z();
+    double ax = 0, ay = 0, az = 0, phi = 0;
 #pragma omp simd reduction(+ : ax, ay, az, phi)
-  for (std::size_t j = 0; j < count; ++j) {
-    const double other = j == self ? 0.0 : 1.0;  // +1 keeps the unused self term finite
-    const double dx = x[j] - px, dy = y[j] - py, dz = z[j] - pz;
-    const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2 + (1.0 - other));
-    const double f = other * m[j] * inv * inv * inv;
-    ax += f * dx;
-    ay += f * dy;
-    az += f * dz;
-    phi -= other * m[j] * inv;
+    for (std::size_t j = 0; j < count; ++j) {
+      const double other = j == selves[o] ? 0.0 : 1.0;  // +1 keeps the unused self term finite
+      const double dx = x[j] - px, dy = y[j] - py, dz = z[j] - pz;
+      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2 + (1.0 - other));
+      const double f = other * m[j] * inv * inv * inv;
+      ax += f * dx;
+      ay += f * dy;
+      az += f * dz;
+      phi -= other * m[j] * inv;
+    }
+    *sums[o] = {ax, ay, az, phi};
   }
-  return {ax, ay, az, phi};
+  return out;
 #endif
 }
 
@@ -115,10 +136,6 @@ inline PairSum gather_pairs(const double* __restrict x, const double* __restrict
 //   a   = -i^3 [(M - 1.5 i^2 tr Q + 7.5 i^4 d.Qd) d - 3 i^2 Qd]
 //   phi = -i   [M + i^2 (1.5 i^2 d.Qd - 0.5 tr Q)]      (d = p - centre),
 // a fifth fewer operations than term by term.
-struct TwoPairSums {
-  PairSum first, second;
-};
-
 inline TwoPairSums gather_cells(const double* __restrict x, const double* __restrict y,
                                 const double* __restrict z, const double* __restrict m,
                                 const double* __restrict qxx, const double* __restrict qxy,
