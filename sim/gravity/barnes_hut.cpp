@@ -67,10 +67,24 @@ struct InteractionList {
     const std::size_t count = end - begin;
     if (particles + count > px.size())
       for (auto* v : {&px, &py, &pz, &pm}) v->resize(std::max<std::size_t>(256, 2 * (particles + count)));
+#if defined(__AVX512F__)
+    // Leaves are short: eight at a time in line, not four library calls per leaf.
+    for (std::size_t j = 0; j < count; j += 8) {
+      const __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
+      const auto copy = [&](const double* from, std::vector<double>& to) {
+        _mm512_mask_storeu_pd(to.data() + particles + j, k, _mm512_maskz_loadu_pd(k, from + begin + j));
+      };
+      copy(xs, px);
+      copy(ys, py);
+      copy(zs, pz);
+      copy(ms, pm);
+    }
+#else
     std::copy(xs + begin, xs + end, px.data() + particles);
     std::copy(ys + begin, ys + end, py.data() + particles);
     std::copy(zs + begin, zs + end, pz.data() + particles);
     std::copy(ms + begin, ms + end, pm.data() + particles);
+#endif
     particles += count;
   }
 };
