@@ -91,6 +91,9 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
                      std::span<const double> smoothing_length, NeighbourLists& out,
                      const ActiveSet* active) {
   const std::size_t n = positions.size();
+  // Room for about the last search's lists in every pool before starting: a pool that grows
+  // mid-search copies what it holds (most of a hundred megabytes at 1e6 particles).
+  const std::size_t last_total = out.count_.size() == n ? out.total() : 0;
   out.start_.assign(n, nullptr);
   out.count_.assign(n, 0);
   if (n == 0) return;
@@ -112,8 +115,11 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
 
   const int threads = omp_get_max_threads();
   if (static_cast<int>(out.pools_.size()) < threads) out.pools_.resize(threads);
-  std::vector<std::uint64_t> offset(n);  // into the pool of the thread that wrote particle i
-  std::vector<std::uint16_t> pool_of(n);
+  for (auto& pool : out.pools_) pool.ensure(last_total / static_cast<std::size_t>(threads) * 5 / 4, 0);
+  auto& offset = out.offset_;  // into the pool of the thread that wrote particle i
+  auto& pool_of = out.pool_of_;
+  offset.resize(n);
+  pool_of.resize(n);
 
   const auto leaf_count = static_cast<std::ptrdiff_t>(leaves.size());
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > heavy_parallel_threshold)

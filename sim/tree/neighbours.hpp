@@ -33,6 +33,10 @@ class NeighbourLists {
   std::vector<double> coordinates_;  // x, y, z as separate arrays
   std::vector<const std::uint32_t*> start_;
   std::vector<std::uint32_t> count_;
+  // Where each particle's list lies while the pools may still grow (kept between searches, as
+  // the pools are: fresh megabytes each step cost page faults).
+  std::vector<std::uint64_t> offset_;
+  std::vector<std::uint16_t> pool_of_;
 };
 
 // Every pair with |r_ij| <= max(h_i, h_j) (thesis eq. 51: the symmetric support), found by
