@@ -115,6 +115,7 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
 
   const int threads = omp_get_max_threads();
   if (static_cast<int>(out.pools_.size()) < threads) out.pools_.resize(threads);
+  // An even share plus a quarter: the dynamic schedule hands threads uneven shares of leaves.
   for (auto& pool : out.pools_) pool.ensure(last_total / static_cast<std::size_t>(threads) * 5 / 4, 0);
   auto& offset = out.offset_;  // into the pool of the thread that wrote particle i
   auto& pool_of = out.pool_of_;
