@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "sim/run/simulation.hpp"
 #include "sim/scene/build.hpp"
@@ -73,21 +75,45 @@ class CsvFile {
 };
 
 // Thesis Figure 14: how many particles have each safe step size (their own, eq. 56, 58, 59, before
-// any binning), in octaves of seconds [2^k, 2^(k+1)), at each synchronisation.
+// any binning), in octaves of seconds [2^k, 2^(k+1)), at each synchronisation, and how many of
+// them have it set by each limit (what physics makes the short steps short). `ideal_saving`, the
+// same on every row of a time: N / sum_i (dt_min / dt_i), how many times fewer evaluations
+// individual steps would need if every particle took exactly its own safe step (no power-of-two
+// rounding, no limiter) - the most any individual-step scheme can save at that moment.
 void write_step_histogram(CsvFile& csv, const Simulation& sim) {
-  std::vector<std::pair<int, std::size_t>> counts;  // (octave, particles), few entries
-  for (const double dt : sim.gas().time_step) {
-    int octave = 0;
-    std::frexp(dt, &octave);
-    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == octave; });
-    if (it == counts.end())
-      counts.emplace_back(octave, 1);
+  struct Octave {
+    int exponent = 0;
+    std::size_t particles = 0, cfl = 0, force = 0, velocity = 0;
+  };
+  std::vector<Octave> octaves;  // few entries
+  const auto& steps = sim.gas().time_step;
+  if (steps.empty()) return;
+  const double dt_min = *std::min_element(steps.begin(), steps.end());
+  double relative_rate = 0;  // sum_i dt_min / dt_i
+  for (const double dt : steps) relative_rate += dt_min / dt;
+  const double ideal_saving = static_cast<double>(steps.size()) / relative_rate;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    int exponent = 0;
+    std::frexp(steps[i], &exponent);
+    auto it = std::find_if(octaves.begin(), octaves.end(),
+                           [&](const Octave& o) { return o.exponent == exponent; });
+    if (it == octaves.end()) it = octaves.insert(octaves.end(), Octave{exponent});
+    ++it->particles;
+    const timestep::StepLimits limits = sim.step_limits(i);
+    const double smallest = limits.smallest();
+    if (limits.cfl == smallest)
+      ++it->cfl;
+    else if (limits.force == smallest)
+      ++it->force;
     else
-      ++it->second;
+      ++it->velocity;
   }
-  std::sort(counts.begin(), counts.end());
-  for (const auto& [octave, particles] : counts)
-    csv.line(fmt::format("{:.6e},{:.6e},{}\n", sim.time(), std::ldexp(1.0, octave - 1), particles));
+  std::sort(octaves.begin(), octaves.end(),
+            [](const Octave& a, const Octave& b) { return a.exponent < b.exponent; });
+  for (const Octave& o : octaves)
+    csv.line(fmt::format("{:.6e},{:.6e},{},{},{},{},{:.4f}\n", sim.time(),
+                         std::ldexp(1.0, o.exponent - 1), o.particles, o.cfl, o.force, o.velocity,
+                         ideal_saving));
 }
 
 double momentum_scale(const Simulation& sim) {
@@ -196,7 +222,9 @@ void run_timestep_bench(const TimestepBenchOptions& o) {
                 "scene,particles,threads,integrator,block,max_dt,courant,end_time,steps,"
                 "force_evaluations,wall_seconds,energy_error,momentum_error,"
                 "angular_momentum_error,saving_vs_global,energy_error_vs_global,stable\n");
-  CsvFile histogram(folder / "time_bins.csv", "time,step_from,particles\n");
+  CsvFile histogram(folder / "time_bins.csv",
+                    "time,step_from,particles,set_by_cfl,set_by_force,set_by_velocity,"
+                    "ideal_saving\n");
   std::vector<std::pair<Configuration, Measurement>> rows;
   auto report = [&](const Configuration& c, const Measurement& m) {
     rows.emplace_back(c, m);

@@ -185,6 +185,11 @@ double Simulation::smallest_step() const {
   return dt;
 }
 
+timestep::StepLimits Simulation::step_limits(std::size_t i) const {
+  return timestep::particle_step_limits(gas_, i, viscosity(), hydro_on(), softening(),
+                                        config_.timestep);
+}
+
 int Simulation::occupied_bins() const {
   std::vector<char> occupied(timestep::max_depth + 1, 0);
   for (const std::uint8_t bin : gas_.time_bin) occupied[bin] = 1;

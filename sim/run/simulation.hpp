@@ -5,6 +5,7 @@
 #include "sim/core/active_set.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
+#include "sim/timestep/individual_step.hpp"
 #include "sim/timestep/time_bins.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
@@ -65,6 +66,9 @@ class Simulation {
   double allowed_dt() const;
   // The smallest step any particle's limiters allow now (for the collapse check).
   double smallest_step() const;
+  // What limits gas particle i's step now (eq. 56, 58, 59 before the Courant number), from the
+  // state its last force evaluation left: says which physics sets the steps.
+  timestep::StepLimits step_limits(std::size_t i) const;
 
   Diagnostics diagnostics() const;
   double time() const { return time_; }

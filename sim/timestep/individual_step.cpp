@@ -8,22 +8,29 @@
 
 namespace sphlab::timestep {
 
-double particle_step(const Particles& p, std::size_t i, const hydro::Viscosity& viscosity,
-                     bool hydro_on, double softening, const Settings& settings) {
-  double dt = std::numeric_limits<double>::infinity();
+StepLimits particle_step_limits(const Particles& p, std::size_t i,
+                                const hydro::Viscosity& viscosity, bool hydro_on,
+                                double softening, const Settings& settings) {
+  StepLimits limits;
   const double h = p.smoothing_length[i];
   if (hydro_on) {
     const double c = p.sound_speed[i];
     const double signal = h * std::abs(p.velocity_divergence[i]) + c +
                           1.2 * (viscosity.alpha * c + viscosity.beta * p.max_mu[i]);
-    if (signal > 0) dt = h / signal;
+    if (signal > 0) limits.cfl = h / signal;
   }
   const double a = p.acceleration[i].norm();
   const double length = softening > 0 ? std::min(h, softening) : h;
-  if (a > 0) dt = std::min(dt, std::sqrt(length / a));
+  if (a > 0) limits.force = std::sqrt(length / a);
   const double v = p.velocity[i].norm();
-  if (settings.velocity_limiter && v > 0) dt = std::min(dt, h / v);
-  return settings.courant * dt;
+  if (settings.velocity_limiter && v > 0) limits.velocity = h / v;
+  return limits;
+}
+
+double particle_step(const Particles& p, std::size_t i, const hydro::Viscosity& viscosity,
+                     bool hydro_on, double softening, const Settings& settings) {
+  return settings.courant *
+         particle_step_limits(p, i, viscosity, hydro_on, softening, settings).smallest();
 }
 
 void particle_steps(Particles& p, const ActiveSet& active, const hydro::Viscosity& viscosity,

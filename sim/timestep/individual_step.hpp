@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "sim/core/active_set.hpp"
@@ -8,6 +10,14 @@
 #include "sim/timestep/global_step.hpp"
 
 namespace sphlab::timestep {
+
+// The three limits on a particle's step before the Courant number (s); the smallest sets it.
+struct StepLimits {
+  double cfl = std::numeric_limits<double>::infinity();       // eq. (56) / C_0
+  double force = std::numeric_limits<double>::infinity();     // eq. (58) / C_0
+  double velocity = std::numeric_limits<double>::infinity();  // eq. (59) / C_0
+  double smallest() const { return std::min({cfl, force, velocity}); }
+};
 
 // Each particle's own step, thesis §7.2, the smallest of
 //   CFL      (56): C_0 h_i / (h_i |div v_i| + c_i + 1.2 (alpha c_i + beta max_j |mu_ij|))
@@ -18,6 +28,9 @@ namespace sphlab::timestep {
 // viscosity is off).
 double particle_step(const Particles& p, std::size_t i, const hydro::Viscosity& viscosity,
                      bool hydro_on, double softening, const Settings& settings);
+StepLimits particle_step_limits(const Particles& p, std::size_t i,
+                                const hydro::Viscosity& viscosity, bool hydro_on,
+                                double softening, const Settings& settings);
 
 // particle_step for every active particle, into p.time_step (threaded).
 void particle_steps(Particles& p, const ActiveSet& active, const hydro::Viscosity& viscosity,

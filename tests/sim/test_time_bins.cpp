@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sim/run/simulation.hpp"
+#include "sim/timestep/individual_step.hpp"
 #include "sim/timestep/time_bins.hpp"
 
 namespace sphlab::timestep {
@@ -43,6 +44,41 @@ TEST(TimeBins, BinsMoveUpOnlyOnTheirBoundaries) {
   EXPECT_EQ(aligned_bin(1, 3 * bin_ticks(3)), 3);
   // Moving down is always allowed.
   EXPECT_EQ(aligned_bin(7, 3 * bin_ticks(3)), 7);
+}
+
+// One particle's step is C_0 times the smallest of eq. (56), (58) and (59), each as the thesis
+// writes it; the limits say which one sets it. Round-off only: a few ulps.
+TEST(TimeBins, StepIsTheCourantNumberTimesTheSmallestLimit) {
+  Particles p;
+  p.resize(1);
+  p.smoothing_length[0] = 2.0;
+  p.sound_speed[0] = 3.0;
+  p.velocity_divergence[0] = -0.5;
+  p.max_mu[0] = 0.25;
+  p.acceleration[0] = Vec3(0, 3, 4);  // |a| = 5
+  p.velocity[0] = Vec3(0.5, 0, 0);
+  const hydro::Viscosity viscosity{1.0, 2.0, 0.01};
+  Settings settings;
+  settings.courant = 0.3;
+  const double softening = 1.5;  // below h: eq. (58) takes the softening length
+  const StepLimits limits = particle_step_limits(p, 0, viscosity, true, softening, settings);
+  const double signal = 2.0 * 0.5 + 3.0 + 1.2 * (1.0 * 3.0 + 2.0 * 0.25);
+  EXPECT_NEAR(limits.cfl, 2.0 / signal, 4e-16 * limits.cfl);
+  EXPECT_NEAR(limits.force, std::sqrt(1.5 / 5.0), 4e-16 * limits.force);
+  EXPECT_NEAR(limits.velocity, 2.0 / 0.5, 4e-16 * limits.velocity);
+  EXPECT_EQ(limits.smallest(), limits.cfl);  // 0.25 s against 0.55 s and 4 s
+  EXPECT_DOUBLE_EQ(particle_step(p, 0, viscosity, true, softening, settings), 0.3 * limits.cfl);
+
+  p.acceleration[0] = Vec3(0, 0, 100);  // a violent kick: eq. (58) takes over
+  EXPECT_EQ(particle_step_limits(p, 0, viscosity, true, softening, settings).smallest(),
+            std::sqrt(1.5 / 100.0));
+  p.acceleration[0] = Vec3::Zero();
+  p.velocity[0] = Vec3(100, 0, 0);  // fast: eq. (59) takes over, unless it is switched off
+  EXPECT_EQ(particle_step_limits(p, 0, viscosity, true, softening, settings).smallest(), 0.02);
+  settings.velocity_limiter = false;
+  const StepLimits without = particle_step_limits(p, 0, viscosity, true, softening, settings);
+  EXPECT_TRUE(std::isinf(without.velocity));
+  EXPECT_EQ(without.smallest(), without.cfl);
 }
 
 // A cubic lattice of gas at rest, hydro only, one hot particle P in the middle whose sound speed
