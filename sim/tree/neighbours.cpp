@@ -31,16 +31,20 @@ namespace {
 std::vector<double> cell_max_smoothing_length(const Octree& tree,
                                               std::span<const double> smoothing_length) {
   const auto& nodes = tree.nodes();
+  const auto& leaves = tree.leaves();
   std::vector<double> h_max(nodes.size(), 0.0);
+  const auto leaf_count = static_cast<std::ptrdiff_t>(leaves.size());
+#pragma omp parallel for schedule(static) if (leaf_count > parallel_threshold / 32)
+  for (std::ptrdiff_t l = 0; l < leaf_count; ++l) {
+    const auto& leaf = nodes[leaves[l]];
+    h_max[leaves[l]] = *std::max_element(smoothing_length.begin() + leaf.begin,
+                                         smoothing_length.begin() + leaf.end);
+  }
+  // Children follow their parents in the node array: one backward pass fills the cells.
   for (std::size_t i = nodes.size(); i-- > 0;) {
     const auto& node = nodes[i];
-    if (node.is_leaf()) {
-      h_max[i] = *std::max_element(smoothing_length.begin() + node.begin,
-                                   smoothing_length.begin() + node.end);
-    } else {
-      for (int c = 0; c < node.child_count; ++c)
-        h_max[i] = std::max(h_max[i], h_max[node.first_child + c]);
-    }
+    for (int c = 0; !node.is_leaf() && c < node.child_count; ++c)
+      h_max[i] = std::max(h_max[i], h_max[node.first_child + c]);
   }
   return h_max;
 }
@@ -50,7 +54,8 @@ std::vector<double> cell_max_smoothing_length(const Octree& tree,
 namespace {
 
 // Appends to `out` every j in [begin, end), j != i, with |x_j - x_i| <= max(h_i, h_j); returns
-// the new end. `out` must have room for end - begin more entries.
+// the new end. `out` must have room for end - begin + scan_slack more entries.
+constexpr std::size_t scan_slack = 8;  // the SIMD form stores eight lanes whatever it keeps
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 std::uint32_t* scan_range(const double* x, const double* y, const double* z, const double* h,
                           std::uint32_t begin, std::uint32_t end, std::uint32_t i, std::uint32_t* out) {
@@ -68,7 +73,10 @@ std::uint32_t* scan_range(const double* x, const double* y, const double* z, con
     const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
     const __mmask8 near = _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_pd(hij, hij), _CMP_LE_OQ) &
                           _mm256_cmpneq_epi32_mask(index, self);
-    _mm256_mask_compressstoreu_epi32(out, near, index);
+    // Compressed in a register and stored whole: the compress-to-memory form is microcoded on
+    // AMD cores and took a fifth of the search. The lanes past the count are overwritten by the
+    // next store or lie in the pool's slack.
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(near, index));
     out += __builtin_popcount(near);
   }
   return out;
@@ -106,7 +114,9 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
   double* x = soa.data();
   double* y = x + n;
   double* z = y + n;
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
     x[i] = positions[i].x();
     y[i] = positions[i].y();
     z[i] = positions[i].z();
@@ -155,7 +165,7 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
           for (int c = node.child_count; c-- > 0;) stack.push_back(node.first_child + c);
         }
       }
-      pool.ensure(used + leaf.count() * reach_count, used);
+      pool.ensure(used + leaf.count() * reach_count + scan_slack, used);
       for (std::uint32_t i = leaf.begin; i < leaf.end; ++i) {
         offset[i] = used;
         pool_of[i] = static_cast<std::uint16_t>(thread);
@@ -176,7 +186,9 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
     }
   }
   // The pools no longer grow: turn (pool, offset) into pointers.
-  for (std::size_t i = 0; i < n; ++i) out.start_[i] = out.pools_[pool_of[i]].data.get() + offset[i];
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+  for (std::ptrdiff_t i = 0; i < count; ++i)
+    out.start_[i] = out.pools_[pool_of[i]].data.get() + offset[i];
 }
 
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(
