@@ -19,7 +19,10 @@ if(SPHLAB_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(SPHLAB_SANITIZE)
-  add_compile_options(-fsanitize=${SPHLAB_SANITIZE} -fno-omit-frame-pointer -g)
+  # -fno-sanitize-recover: undefined behaviour fails the test that meets it (by default
+  # UBSan prints and goes on, and a passing test hides the report).
+  add_compile_options(-fsanitize=${SPHLAB_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${SPHLAB_SANITIZE})
 endif()
 
