@@ -49,6 +49,32 @@ std::vector<double> cell_max_smoothing_length(const Octree& tree,
   return h_max;
 }
 
+// The search works on the largest cells of at most this many particles, not on the octree's
+// leaves (at most 32, which suits gravity): one walk then serves twice the particles and each
+// particle tests half as many candidate ranges. Measured at 1e6 particles and 57 neighbours,
+// leaves of 16, 32, 64, 128, 256 took 0.66, 0.45, 0.24-0.27, 0.27, 0.35 s.
+constexpr std::uint32_t search_cell_size = 64;
+
+bool is_search_cell(const Octree::Node& node) {
+  return node.is_leaf() || node.count() <= search_cell_size;
+}
+
+// The search cells in Morton order.
+std::vector<std::uint32_t> search_cells(const Octree& tree) {
+  const auto& nodes = tree.nodes();
+  std::vector<std::uint32_t> cells, stack{0};
+  while (!stack.empty()) {
+    const std::uint32_t c = stack.back();
+    stack.pop_back();
+    if (is_search_cell(nodes[c])) {
+      cells.push_back(c);
+      continue;
+    }
+    for (int k = nodes[c].child_count; k-- > 0;) stack.push_back(nodes[c].first_child + k);
+  }
+  return cells;
+}
+
 }  // namespace
 
 namespace {
@@ -106,7 +132,7 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
   out.count_.assign(n, 0);
   if (n == 0) return;
   const auto& nodes = tree.nodes();
-  const auto& leaves = tree.leaves();
+  const std::vector<std::uint32_t> cells = search_cells(tree);
   const std::vector<double> h_max = cell_max_smoothing_length(tree, smoothing_length);
   // Coordinates as separate arrays, so the distance tests run eight at a time.
   auto& soa = out.coordinates_;
@@ -132,41 +158,41 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
   offset.resize(n);
   pool_of.resize(n);
 
-  const auto leaf_count = static_cast<std::ptrdiff_t>(leaves.size());
+  const auto cell_count = static_cast<std::ptrdiff_t>(cells.size());
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > heavy_parallel_threshold)
   {
     const int thread = omp_get_thread_num();
     auto& pool = out.pools_[thread];
     std::size_t used = 0;
     std::vector<std::uint32_t> stack;
-    std::vector<std::uint32_t> candidates;  // leaves that may hold neighbours of this leaf
+    std::vector<std::uint32_t> candidates;  // search cells that may hold neighbours of this one
 #pragma omp for schedule(dynamic, 8)
-    for (std::ptrdiff_t l = 0; l < leaf_count; ++l) {
-      const std::uint32_t a = leaves[l];
-      const auto& leaf = nodes[a];
+    for (std::ptrdiff_t l = 0; l < cell_count; ++l) {
+      const std::uint32_t a = cells[l];
+      const auto& cell = nodes[a];
       const auto is_active = [&](std::uint32_t i) { return !active || active->contains(i); };
       bool any_active = false;
-      for (std::uint32_t i = leaf.begin; i < leaf.end && !any_active; ++i) any_active = is_active(i);
+      for (std::uint32_t i = cell.begin; i < cell.end && !any_active; ++i) any_active = is_active(i);
       if (!any_active) continue;
       candidates.clear();
-      std::size_t reach_count = 0;  // an upper bound on any particle's list in this leaf
+      std::size_t reach_count = 0;  // an upper bound on any particle's list in this cell
       stack.assign(1, 0);
       while (!stack.empty()) {
         const std::uint32_t b = stack.back();
         stack.pop_back();
         const auto& node = nodes[b];
         const double reach = std::max(h_max[a], h_max[b]);
-        if (box_distance2(leaf.box_min, leaf.box_max, node.box_min, node.box_max) > reach * reach)
+        if (box_distance2(cell.box_min, cell.box_max, node.box_min, node.box_max) > reach * reach)
           continue;
-        if (node.is_leaf()) {
+        if (is_search_cell(node)) {
           candidates.push_back(b);
           reach_count += node.count();
         } else {
           for (int c = node.child_count; c-- > 0;) stack.push_back(node.first_child + c);
         }
       }
-      pool.ensure(used + leaf.count() * reach_count + scan_slack, used);
-      for (std::uint32_t i = leaf.begin; i < leaf.end; ++i) {
+      pool.ensure(used + cell.count() * reach_count + scan_slack, used);
+      for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
         offset[i] = used;
         pool_of[i] = static_cast<std::uint16_t>(thread);
         if (!is_active(i)) continue;
