@@ -40,8 +40,9 @@ class NeighbourLists {
 };
 
 // Every pair with |r_ij| <= max(h_i, h_j) (thesis eq. 51: the symmetric support), found by
-// walking the octree once per search cell (the largest cells of at most 64 particles). Arrays in the tree's (Morton) order. With `active`, only the
-// active particles get lists (of active and inactive neighbours alike); the others' are empty.
+// walking the octree once per search cell (the largest cells of at most 64 particles). Arrays
+// in the tree's (Morton) order. With `active`, only the active particles get lists (of active
+// and inactive neighbours alike); the others' are empty.
 void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
                      std::span<const double> smoothing_length, NeighbourLists& out,
                      const ActiveSet* active = nullptr);
