@@ -10,7 +10,6 @@ add_library(sphlab_render STATIC
   movie_pipeline.cpp
   osmesa_context.cpp
   overlay.cpp
-  partial_file.cpp
   particle_colours.cpp
   particle_renderer.cpp
   png_writer.cpp
@@ -23,5 +22,5 @@ add_library(sphlab_render STATIC
 )
 target_include_directories(sphlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_render
-  PUBLIC Threads::Threads
+  PUBLIC sphlab_common Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG Freetype::Freetype)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 
 namespace sphlab::render {
 namespace {

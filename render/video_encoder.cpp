@@ -12,7 +12,7 @@ extern "C" {
 #include <stdexcept>
 #include <string>
 
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 
 namespace sphlab::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/frame.hpp"
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 
 namespace sphlab::render {
 

@@ -1,3 +1,17 @@
+# Analytic references: a leaf library (GSL and common/ only) that the initial-condition builders,
+# the unit tests and the validation cases share; nothing of the simulation's.
+add_library(sphlab_analytic STATIC
+  analytic/lane_emden.cpp
+  analytic/jeans.cpp
+  analytic/collapse.cpp
+  analytic/roche.cpp
+  analytic/kernel_integrals.cpp
+  analytic/timescales.cpp
+  analytic/gsl_support.cpp
+)
+target_include_directories(sphlab_analytic PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_analytic PUBLIC sphlab_common GSL::gsl)
+
 # The simulation library: particles, kernels, EOS, octree and neighbours, gravity, hydro forces,
 # smoothing lengths, time steps, integrators, initial conditions, scenes and the run loop.
 add_library(sphlab_sim STATIC
@@ -26,7 +40,6 @@ add_library(sphlab_sim STATIC
   sinks/formation.cpp
   run/simulation.cpp
   run/diagnostics_csv.cpp
-  run/partial_text_file.cpp
   run/step_log.cpp
   run/runner.cpp
   scene/units.cpp
@@ -35,5 +48,5 @@ add_library(sphlab_sim STATIC
   scene/build.cpp
 )
 target_include_directories(sphlab_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphlab_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX sphlab_analytic
+target_link_libraries(sphlab_sim PUBLIC sphlab_common Eigen3::Eigen OpenMP::OpenMP_CXX sphlab_analytic
   tomlplusplus::tomlplusplus fmt::fmt)

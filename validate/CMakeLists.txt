@@ -1,17 +1,3 @@
-# Analytic references: a leaf library (GSL only) shared by the initial-condition builders, the
-# unit tests and the validation cases.
-add_library(sphlab_analytic STATIC
-  analytic/lane_emden.cpp
-  analytic/jeans.cpp
-  analytic/collapse.cpp
-  analytic/roche.cpp
-  analytic/kernel_integrals.cpp
-  analytic/timescales.cpp
-  analytic/gsl_support.cpp
-)
-target_include_directories(sphlab_analytic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphlab_analytic PUBLIC GSL::gsl)
-
 # The validation report: report.json, junit.xml and a self-contained report.html whose charts
 # matplotlib draws through report/plot_charts.py, compiled in as a string so that the program
 # needs no installed script.
@@ -35,7 +21,7 @@ add_library(sphlab_report STATIC
 )
 target_include_directories(sphlab_report PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(sphlab_report PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(sphlab_report PUBLIC sphlab_common PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(sphlab_report PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The validation cases of `sphlab validate`: simulations against the analytic references,

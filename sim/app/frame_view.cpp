@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "render/presets.hpp"
-#include "validate/analytic/roche.hpp"
+#include "sim/analytic/roche.hpp"
 
 namespace sphlab::app {
 

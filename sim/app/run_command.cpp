@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "render/movie_pipeline.hpp"
+#include "sim/analytic/jeans.hpp"
 #include "sim/app/frame_view.hpp"
-#include "validate/analytic/jeans.hpp"
 #include "sim/app/progress_display.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/runner.hpp"

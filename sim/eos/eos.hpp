@@ -5,7 +5,7 @@
 #include <span>
 #include <variant>
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::eos {
 

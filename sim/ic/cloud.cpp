@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 #include "sim/ic/sphere.hpp"
 
 namespace sphlab::ic {

@@ -4,7 +4,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <system_error>
+
+#include "common/partial_file.hpp"
 
 namespace sphlab::ic {
 
@@ -20,7 +24,7 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = 0xc
 }
 
 template <class T>
-void write_array(std::ofstream& out, const std::vector<T>& v, std::uint64_t& checksum) {
+void write_array(std::ostream& out, const std::vector<T>& v, std::uint64_t& checksum) {
   const auto bytes = v.size() * sizeof(T);
   out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(bytes));
   checksum = fnv1a(v.data(), bytes, checksum);
@@ -100,34 +104,27 @@ std::optional<Particles> RelaxCache::load(const std::string& key) const {
 bool RelaxCache::store(const std::string& key, const Particles& body) const {
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
-  const std::filesystem::path final_path = path_for(key);
-  std::filesystem::path temporary = final_path;
-  temporary += ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    const std::uint64_t key_size = key.size(), count = body.size();
-    out.write(magic, sizeof magic);
-    out.write(reinterpret_cast<const char*>(&key_size), sizeof key_size);
-    out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    out.write(reinterpret_cast<const char*>(&count), sizeof count);
-    std::uint64_t checksum = fnv1a(key.data(), key.size());
-    std::vector<double> position(3 * body.size());
-    for (std::size_t i = 0; i < body.size(); ++i)
-      for (int k = 0; k < 3; ++k) position[3 * i + k] = body.position[i][k];
-    write_array(out, position, checksum);
-    write_array(out, body.mass, checksum);
-    write_array(out, body.smoothing_length, checksum);
-    write_array(out, body.internal_energy, checksum);
-    out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
-    if (!out) {
-      std::filesystem::remove(temporary, ec);
-      return false;
-    }
+  std::ostringstream out(std::ios::binary);
+  const std::uint64_t key_size = key.size(), count = body.size();
+  out.write(magic, sizeof magic);
+  out.write(reinterpret_cast<const char*>(&key_size), sizeof key_size);
+  out.write(key.data(), static_cast<std::streamsize>(key.size()));
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  std::uint64_t checksum = fnv1a(key.data(), key.size());
+  std::vector<double> position(3 * body.size());
+  for (std::size_t i = 0; i < body.size(); ++i)
+    for (int k = 0; k < 3; ++k) position[3 * i + k] = body.position[i][k];
+  write_array(out, position, checksum);
+  write_array(out, body.mass, checksum);
+  write_array(out, body.smoothing_length, checksum);
+  write_array(out, body.internal_energy, checksum);
+  out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+  try {
+    write_file_atomically(path_for(key), out.view());
+  } catch (const std::runtime_error&) {
+    return false;  // an unwritable cache costs only the time to relax again
   }
-  std::filesystem::rename(temporary, final_path, ec);
-  if (ec) std::filesystem::remove(temporary, ec);
-  return !ec;
+  return true;
 }
 
 }  // namespace sphlab::ic

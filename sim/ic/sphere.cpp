@@ -6,8 +6,8 @@
 #include <numeric>
 #include <random>
 
-#include "sim/core/constants.hpp"
-#include "validate/analytic/lane_emden.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/lane_emden.hpp"
 
 namespace sphlab::ic {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::kernels {
 

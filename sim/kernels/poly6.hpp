@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::kernels {
 

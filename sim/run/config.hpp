@@ -2,7 +2,7 @@
 
 #include <variant>
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 #include "sim/eos/eos.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/hydro/forces.hpp"

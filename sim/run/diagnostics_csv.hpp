@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "sim/run/partial_text_file.hpp"
+#include "common/partial_file.hpp"
 #include "sim/run/simulation.hpp"
 
 namespace sphlab {

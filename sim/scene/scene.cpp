@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/analytic/lane_emden.hpp"
 #include "sim/scene/toml_reader.hpp"
-#include "validate/analytic/lane_emden.hpp"
 
 namespace sphlab {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "sim/core/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab {
 

@@ -6,7 +6,7 @@
 
 #include "media_readers.hpp"
 #include "render/movie_pipeline.hpp"
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 #include "scratch_folder.hpp"
 
 namespace sphlab::render {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "media_readers.hpp"
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 #include "render/png_writer.hpp"
 #include "scratch_folder.hpp"
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "media_readers.hpp"
-#include "render/partial_file.hpp"
+#include "common/partial_file.hpp"
 #include "render/video_encoder.hpp"
 #include "scratch_folder.hpp"
 

@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/analytic/lane_emden.hpp"
 #include "sim/ic/cloud.hpp"
 #include "sim/ic/collision.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/ic/relax_cache.hpp"
 #include "sim/ic/sphere.hpp"
 #include "sim/run/simulation.hpp"
-#include "validate/analytic/lane_emden.hpp"
 
 namespace sphlab::ic {
 namespace {

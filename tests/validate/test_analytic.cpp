@@ -6,24 +6,19 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sim/core/constants.hpp"
-#include "validate/analytic/collapse.hpp"
-#include "validate/analytic/constants.hpp"
-#include "validate/analytic/jeans.hpp"
-#include "validate/analytic/kernel_integrals.hpp"
-#include "validate/analytic/lane_emden.hpp"
-#include "validate/analytic/roche.hpp"
-#include "validate/analytic/timescales.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/collapse.hpp"
+#include "sim/analytic/jeans.hpp"
+#include "sim/analytic/kernel_integrals.hpp"
+#include "sim/analytic/lane_emden.hpp"
+#include "sim/analytic/roche.hpp"
+#include "sim/analytic/timescales.hpp"
 
 namespace sphlab::analytic {
 namespace {
 
-constexpr double pi = si::pi;
+using constants::pi;
 constexpr double G = 6.67430e-11;
-
-// The analytic library keeps its own copy of the constants it needs; a drift from the
-// simulation's would make every reference disagree with it.
-static_assert(si::k_B == constants::k_B && si::m_H == constants::m_H && si::pi == constants::pi);
 
 // Tabulated Lane-Emden constants (Chandrasekhar 1939, table 4) are given to 6 significant digits:
 // half a unit in the last place.

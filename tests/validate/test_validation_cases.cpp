@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "validate/analytic/roche.hpp"
+#include "sim/analytic/roche.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/conservation.hpp"
 #include "validate/cases/registry.hpp"

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "validate/analytic/collapse.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/collapse.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/conservation.hpp"
@@ -15,7 +16,7 @@ namespace sphlab::validation {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using constants::pi;
 const double mean_density = 3.0 / (4.0 * pi);
 
 // Fits are made while the radius is above this fraction of its start: below it the softening

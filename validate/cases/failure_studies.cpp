@@ -7,9 +7,10 @@
 #include <filesystem>
 #include <numeric>
 
+#include "common/constants.hpp"
+#include "sim/analytic/collapse.hpp"
 #include "sim/ic/distributions.hpp"
 #include "sim/run/runner.hpp"
-#include "validate/analytic/collapse.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/drive.hpp"
@@ -20,7 +21,7 @@ namespace sphlab::validation {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using constants::pi;
 
 // A scratch diagnostics file for runner.hpp's run_to_end (the blow-up detector writes one);
 // DiagnosticsCsv removes it unless committed.

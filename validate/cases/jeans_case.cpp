@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "validate/analytic/collapse.hpp"
-#include "validate/analytic/jeans.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/collapse.hpp"
+#include "sim/analytic/jeans.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/conservation.hpp"
@@ -18,7 +19,7 @@ namespace sphlab::validation {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using constants::pi;
 const double mean_density = 3.0 / (4.0 * pi);  // M = R = 1
 
 // The sound speed that puts a uniform sphere of M = R = 1 at `mass_ratio` = M / M_J: with the

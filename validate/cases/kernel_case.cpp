@@ -6,11 +6,12 @@
 #include <cmath>
 #include <vector>
 
+#include "common/constants.hpp"
+#include "sim/analytic/kernel_integrals.hpp"
 #include "sim/hydro/density.hpp"
 #include "sim/kernels/kernel_choice.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
-#include "validate/analytic/kernel_integrals.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/drive.hpp"
@@ -19,7 +20,7 @@ namespace sphlab::validation {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using constants::pi;
 
 // Fault::kernel_normalisation: a kernel whose value and gradient are 1 % too large.
 template <class Kernel>

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim/analytic/lane_emden.hpp"
 #include "sim/core/particles.hpp"
-#include "validate/analytic/lane_emden.hpp"
 
 namespace sphlab::validation {
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "sim/analytic/roche.hpp"
+#include "sim/analytic/timescales.hpp"
 #include "sim/ic/sphere.hpp"
-#include "validate/analytic/roche.hpp"
-#include "validate/analytic/timescales.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/conservation.hpp"

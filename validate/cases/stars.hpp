@@ -2,9 +2,9 @@
 
 // The bodies the cases start from, in units G = M = R = 1 (the body's mass and radius), so that
 // times are in units of t_dyn = (R^3 / (G M))^(1/2).
+#include "sim/analytic/lane_emden.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
-#include "validate/analytic/lane_emden.hpp"
 #include "validate/cases/context.hpp"
 
 namespace sphlab::validation {

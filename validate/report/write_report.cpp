@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/partial_file.hpp"
 #include "validate/report/charts.hpp"
 #include "validate/report/html.hpp"
 #include "validate/report/json_io.hpp"
@@ -17,15 +18,8 @@ namespace fs = std::filesystem;
 
 fs::path write_atomically(const fs::path& folder, const std::string& name,
                           const std::string& text) {
-  const fs::path partial = folder / ("." + name + ".partial"), final_path = folder / name;
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
-  }
-  std::error_code error;
-  fs::rename(partial, final_path, error);
-  if (error) throw std::runtime_error("cannot rename " + partial.string() + ": " + error.message());
+  const fs::path final_path = folder / name;
+  write_file_atomically(final_path, text);
   return final_path;
 }
 

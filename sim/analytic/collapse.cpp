@@ -1,17 +1,17 @@
-#include "validate/analytic/collapse.hpp"
+#include "sim/analytic/collapse.hpp"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "validate/analytic/constants.hpp"
-#include "validate/analytic/gsl_support.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/gsl_support.hpp"
 
 namespace sphlab::analytic {
 
 namespace {
 
-using si::pi;
+using constants::pi;
 
 // x - sin x without the cancellation of the direct form at small x (where it is x^3 / 6): the
 // alternating Taylor series sum_k (-1)^k x^(2k+3) / (2k+3)! for x < 1, whose terms fall below

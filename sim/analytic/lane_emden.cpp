@@ -1,4 +1,4 @@
-#include "validate/analytic/lane_emden.hpp"
+#include "sim/analytic/lane_emden.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -9,13 +9,13 @@
 #include <memory>
 #include <stdexcept>
 
-#include "validate/analytic/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::analytic {
 
 namespace {
 
-using si::pi;
+using constants::pi;
 
 // theta^n for theta >= 0 only: past the surface the equation is continued with theta^n = 0, which
 // keeps the Newton iterations for xi_1 below well defined for non-integer n.

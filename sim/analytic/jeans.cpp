@@ -1,15 +1,15 @@
-#include "validate/analytic/jeans.hpp"
+#include "sim/analytic/jeans.hpp"
 
 #include <cmath>
 
-#include "validate/analytic/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::analytic {
 
-using si::pi;
+using constants::pi;
 
 IsothermalGas IsothermalGas::from_temperature(double temperature, double mean_molecular_weight) {
-  return {si::k_B * temperature / (mean_molecular_weight * si::m_H)};
+  return {constants::k_B * temperature / (mean_molecular_weight * constants::m_H)};
 }
 
 double jeans_mass_thesis(const IsothermalGas& gas, double density, double G) {

@@ -1,4 +1,4 @@
-#include "validate/analytic/gsl_support.hpp"
+#include "sim/analytic/gsl_support.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>

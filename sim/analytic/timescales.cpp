@@ -1,8 +1,8 @@
-#include "validate/analytic/timescales.hpp"
+#include "sim/analytic/timescales.hpp"
 
 #include <cmath>
 
-#include "validate/analytic/constants.hpp"
+#include "common/constants.hpp"
 
 namespace sphlab::analytic {
 
@@ -11,7 +11,7 @@ double dynamical_time(double radius, double mass, double G) {
 }
 
 double circular_orbit_period(double separation, double total_mass, double G) {
-  return 2 * si::pi * std::sqrt(separation * separation * separation / (G * total_mass));
+  return 2 * constants::pi * std::sqrt(separation * separation * separation / (G * total_mass));
 }
 
 double circular_orbit_speed(double separation, double total_mass, double G) {

@@ -1,4 +1,4 @@
-#include "validate/analytic/roche.hpp"
+#include "sim/analytic/roche.hpp"
 
 #include <cmath>
 #include <stdexcept>

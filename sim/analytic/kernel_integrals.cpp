@@ -1,16 +1,16 @@
-#include "validate/analytic/kernel_integrals.hpp"
+#include "sim/analytic/kernel_integrals.hpp"
 
 #include <gsl/gsl_integration.h>
 
 #include <cmath>
 #include <memory>
 
-#include "validate/analytic/constants.hpp"
-#include "validate/analytic/gsl_support.hpp"
+#include "common/constants.hpp"
+#include "sim/analytic/gsl_support.hpp"
 
 namespace sphlab::analytic {
 
-using si::pi;
+using constants::pi;
 
 double kernel_volume_integral(const RadialFunction& kernel, double h) {
   return 4 * pi * detail::integrate([&](double r) { return r * r * kernel(r, h); }, 0, h);

@@ -1,0 +1,78 @@
+#include "common/partial_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace sphlab {
+
+namespace {
+
+std::string errno_message() { return std::error_code(errno, std::generic_category()).message(); }
+
+}  // namespace
+
+std::filesystem::path partial_path_for(const std::filesystem::path& destination) {
+  std::string name(".");
+  name += destination.filename().string();
+  name += ".partial";
+  return destination.parent_path() / name;
+}
+
+PartialFile::PartialFile(std::filesystem::path destination)
+    : destination_(std::move(destination)), partial_(partial_path_for(destination_)) {}
+
+PartialFile::~PartialFile() {
+  if (published_) return;
+  std::error_code ignored;  // nothing useful to do if it was never created or is already gone
+  std::filesystem::remove(partial_, ignored);
+}
+
+void PartialFile::publish() {
+  std::error_code error;
+  std::filesystem::rename(partial_, destination_, error);
+  if (error) {
+    throw std::runtime_error("cannot rename " + partial_.string() + " to " + destination_.string() +
+                             ": " + error.message());
+  }
+  published_ = true;
+}
+
+PartialTextFile::PartialTextFile(std::filesystem::path destination, std::string_view header)
+    : partial_(std::move(destination)) {
+  file_ = std::fopen(partial_.path().c_str(), "w");
+  if (file_ == nullptr)
+    throw std::runtime_error("cannot write " + partial_.path().string() + ": " + errno_message());
+  std::fwrite(header.data(), 1, header.size(), file_);
+}
+
+PartialTextFile::~PartialTextFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void PartialTextFile::commit() {
+  if (file_ == nullptr) return;
+  const bool ok = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!ok) throw std::runtime_error("cannot finish writing " + partial_.path().string());
+  partial_.publish();
+}
+
+void write_file_atomically(const std::filesystem::path& destination, std::string_view contents) {
+  PartialFile partial(destination);
+  std::FILE* file = std::fopen(partial.path().c_str(), "wb");
+  if (file == nullptr)
+    throw std::runtime_error("cannot write " + partial.path().string() + ": " + errno_message());
+  const bool written = std::fwrite(contents.data(), 1, contents.size(), file) == contents.size() &&
+                       std::fflush(file) == 0 && ::fsync(fileno(file)) == 0;
+  const std::string why = written ? std::string() : errno_message();
+  if (std::fclose(file) != 0 || !written)
+    throw std::runtime_error("cannot write " + partial.path().string() + ": " +
+                             (why.empty() ? errno_message() : why));
+  partial.publish();
+}
+
+}  // namespace sphlab
