@@ -41,7 +41,8 @@ add_library(sphlab_sim STATIC
   run/simulation.cpp
   run/diagnostics_csv.cpp
   run/step_log.cpp
-  run/runner.cpp
+  run/diagnostics.cpp
+  run/driver.cpp
   scene/units.cpp
   scene/toml_reader.cpp
   scene/scene.cpp

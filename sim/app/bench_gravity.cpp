@@ -4,29 +4,25 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <random>
 
+#include "common/constants.hpp"
+#include "common/stopwatch.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/gravity/softening.hpp"
 #include "sim/ic/distributions.hpp"
 #include "sim/run/config.hpp"
-#include "sim/run/simulation.hpp"
+#include "sim/run/driver.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
 
 namespace sphlab::app {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -38,15 +34,15 @@ double median(std::vector<double> values) {
 // longer than `budget` seconds in all; returns the timings.
 template <class Run>
 std::vector<double> timed_repeats(Run&& run, int repeats, double budget) {
-  const auto warm_start = Clock::now();
+  const Stopwatch warm_clock;
   run();
-  const double once = seconds_since(warm_start);
+  const double once = warm_clock.seconds();
   const int count = std::max(1, std::min(repeats, static_cast<int>(budget / std::max(once, 1e-9))));
   std::vector<double> timings;
   for (int r = 0; r < count; ++r) {
-    const auto start = Clock::now();
+    const Stopwatch clock;
     run();
-    timings.push_back(seconds_since(start));
+    timings.push_back(clock.seconds());
   }
   return timings;
 }
@@ -100,7 +96,7 @@ void run_gravity_bench(const GravityBenchOptions& o) {
   double build_seconds = 0, interactions = 0, cell_terms = 0, pair_terms = 0;
   gravity::Workspace workspace;
   auto evaluate = [&] {
-    const auto start = Clock::now();
+    const Stopwatch clock;
     const bool needs_tree = !std::holds_alternative<gravity::DirectSettings>(method);
     if (needs_tree) {
       const auto order = tree.build(set.position, o.leaf_size);
@@ -112,7 +108,7 @@ void run_gravity_bench(const GravityBenchOptions& o) {
       position = set.position;
       mass = set.mass;
     }
-    build_seconds = seconds_since(start);
+    build_seconds = clock.seconds();
     std::fill(acceleration.begin(), acceleration.end(), Vec3::Zero());
     const gravity::GravityStats stats = gravity::self_gravity(
         method, tree, position, mass, o.softening, G, acceleration, potential, workspace);
@@ -198,7 +194,7 @@ void run_neighbour_bench(const NeighbourBenchOptions& o) {
   std::uniform_real_distribution<double> uniform(0, 1);
   std::vector<Vec3> points(o.n);
   for (auto& p : points) p = Vec3(uniform(random), uniform(random), uniform(random));
-  const double h = std::cbrt(3.0 * o.neighbours / (4.0 * 3.14159265358979323846 * o.n));
+  const double h = std::cbrt(3.0 * o.neighbours / (4.0 * constants::pi * o.n));
   std::vector<double> smoothing(o.n, h);
   std::vector<Vec3> sorted(o.n);
   tree::Octree tree;
@@ -206,10 +202,10 @@ void run_neighbour_bench(const NeighbourBenchOptions& o) {
   double build_seconds = 0;
   std::vector<double> builds;
   auto run = [&] {
-    const auto start = Clock::now();
+    const Stopwatch clock;
     const auto order = tree.build(points, o.leaf_size);
     for (std::size_t k = 0; k < o.n; ++k) sorted[k] = points[order[k]];
-    build_seconds = seconds_since(start);
+    build_seconds = clock.seconds();
     tree::find_neighbours(tree, sorted, smoothing, lists);
     builds.push_back(build_seconds);
   };
@@ -240,7 +236,7 @@ struct MomentumBenchOptions {
 // method keep it at round-off.
 void run_momentum_bench(const MomentumBenchOptions& o) {
   Particles cloud = ic::uniform_ball(o.n, o.seed);
-  const double free_fall = std::sqrt(3 * 3.14159265358979323846 / 32.0 / (3.0 / (4 * 3.14159265358979323846)));
+  const double free_fall = std::sqrt(3 * constants::pi / 32.0 / (3.0 / (4 * constants::pi)));
   const std::vector<std::pair<std::string, gravity::Method>> methods{
       {"direct", gravity::DirectSettings{}},
       {"barnes-hut", gravity::BarnesHutSettings{0.5, false}},
@@ -257,9 +253,8 @@ void run_momentum_bench(const MomentumBenchOptions& o) {
     sim.initialise();
     double mass = 0;
     for (double m : cloud.mass) mass += m;
-    for (int step = 0; step <= o.steps; ++step) {
-      if (step > 0) sim.step(1e30);
-      const Diagnostics d = sim.diagnostics();
+    auto sample = [&](const Simulation& s, long step) {
+      const Diagnostics d = s.diagnostics();
       const Vec3 velocity = d.momentum / mass;  // momentum per unit mass, as in Figure 39
       if (o.json)
         fmt::print("{{\"bench\": \"momentum\", \"method\": \"{}\", \"n\": {}, \"step\": {}, "
@@ -269,7 +264,15 @@ void run_momentum_bench(const MomentumBenchOptions& o) {
       else if (step == o.steps)
         fmt::print("momentum {} n={}: |P|/M = {:.3e} after {} steps\n", name, o.n, velocity.norm(),
                    o.steps);
-    }
+    };
+    sample(sim, 0);
+    Observer observer;
+    observer.on_step = [&](Simulation& s, const StepRecord& step) {
+      sample(s, step.step);
+      return step.step < o.steps ? Verdict::go_on : Verdict::stop;
+    };
+    drive(sim, {.landing = Schedule::Landing::none},
+          {.max_energy_error = std::numeric_limits<double>::infinity()}, observer);
   }
 }
 

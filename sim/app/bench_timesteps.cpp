@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/run/simulation.hpp"
+#include "sim/run/driver.hpp"
 #include "sim/scene/build.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/scene/scene_error.hpp"
@@ -22,7 +21,6 @@ namespace sphlab::app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 struct TimestepBenchOptions {
   std::filesystem::path scene;
@@ -45,9 +43,8 @@ struct Measurement {
   long steps = 0;
   double force_evaluations = 0;  // sum over steps of the particles whose forces were evaluated
   double wall_seconds = 0;
-  double energy_error = 0;    // (E - E_0) / (|E_kin| + |E_int| + |E_pot|)_0, accretion counted
-  double momentum_error = 0;  // |p - p0| / (sum m |v|)_0
-  double angular_momentum_error = 0;  // |L - L0| / |L0|
+  // Relative errors as sim/run/diagnostics.hpp's conservation_errors defines them.
+  double energy_error = 0, momentum_error = 0, angular_momentum_error = 0;
   double end_time = 0;                // s
   bool stable = true;
 };
@@ -116,15 +113,6 @@ void write_step_histogram(CsvFile& csv, const Simulation& sim) {
                          ideal_saving));
 }
 
-double momentum_scale(const Simulation& sim) {
-  double scale = 0;
-  for (std::size_t i = 0; i < sim.gas().size(); ++i)
-    scale += sim.gas().mass[i] * sim.gas().velocity[i].norm();
-  for (const auto& p : sim.points())
-    if (!p.fixed) scale += p.mass * p.velocity.norm();
-  return std::max(scale, 1e-300);
-}
-
 // Runs one configuration from the shared initial state to `end` (s), or for `step_budget` steps
 // if `end` is not given. Only synchronised states are compared (block runs end on a cycle).
 Measurement measure(const InitialState& initial, double start_time, const Configuration& c,
@@ -139,39 +127,31 @@ Measurement measure(const InitialState& initial, double start_time, const Config
   Simulation sim(physics, initial.gas, initial.points);
   sim.set_time(start_time);
   sim.initialise(true);
-  const Diagnostics first = sim.diagnostics();
-  const double energy_scale = std::max(std::abs(first.kinetic_energy) +
-                                           std::abs(first.internal_energy) +
-                                           std::abs(first.potential_energy),
-                                       1e-300);
-  const double p_scale = momentum_scale(sim);
-  const double first_step = sim.smallest_step();
   if (histogram) write_step_histogram(*histogram, sim);
 
   Measurement m;
-  const auto start = Clock::now();
-  const double stop = end.value_or(std::numeric_limits<double>::infinity());
-  while (sim.time() < stop * (1 - 1e-12) && (end || sim.steps() < step_budget)) {
-    const double cap =
-        sim.synchronised() ? stop - sim.time() : std::numeric_limits<double>::infinity();
-    sim.step(cap);
-    m.force_evaluations += static_cast<double>(sim.last_active());
-    if (!sim.synchronised()) continue;
-    if (histogram) write_step_histogram(*histogram, sim);
-    const double smallest = sim.smallest_step();
-    if (!std::isfinite(sim.diagnostics().conserved_energy()) || !(smallest > 1e-6 * first_step)) {
-      m.stable = false;  // the runner's checks: not finite, or the time step collapsed
-      break;
-    }
-  }
-  m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const Diagnostics last = sim.diagnostics();
+  // Either to `end`, landing on it, or for the step budget; a collapsed step or a state gone
+  // non-finite ends a configuration as unstable, as in `sphlab run`, but no energy bound does
+  // (the bench measures the error).
+  const Schedule schedule =
+      end ? Schedule{.start = start_time, .end = *end, .landing = Schedule::Landing::outputs_and_end}
+          : Schedule{.start = start_time, .landing = Schedule::Landing::none};
+  Observer observer;
+  observer.on_step = [&](Simulation& s, const StepRecord& step) {
+    if (histogram && step.synchronised) write_step_histogram(*histogram, s);
+    return end || s.steps() < step_budget ? Verdict::go_on : Verdict::stop;
+  };
+  const DriveOutcome outcome = drive(
+      sim, schedule, {.max_energy_error = std::numeric_limits<double>::infinity()}, observer);
+  m.force_evaluations = outcome.particle_steps;
+  m.wall_seconds = outcome.wall_seconds;
+  m.stable = outcome.stable();
   m.steps = sim.steps();
   m.end_time = sim.time();
-  m.energy_error = (last.conserved_energy() - first.conserved_energy()) / energy_scale;
-  m.momentum_error = (last.momentum - first.momentum).norm() / p_scale;
-  m.angular_momentum_error = (last.angular_momentum - first.angular_momentum).norm() /
-                             std::max(first.angular_momentum.norm(), 1e-300);
+  const ConservationErrors errors = conservation_errors(outcome.first, sim.diagnostics());
+  m.energy_error = errors.energy;
+  m.momentum_error = errors.momentum;
+  m.angular_momentum_error = errors.angular_momentum;
   return m;
 }
 

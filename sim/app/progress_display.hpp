@@ -1,11 +1,21 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
-#include "sim/run/runner.hpp"
 #include "sim/scene/units.hpp"
 
 namespace sphlab::app {
+
+struct Progress {
+  double time = 0, end_time = 0;  // s
+  long steps = 0;
+  std::size_t particles = 0;
+  double wall_seconds = 0;
+  double eta_seconds = -1;  // < 0: not known yet
+  int outputs = 0;
+  bool finished = false;    // the last report of the run
+};
 
 // Progress on stderr: rewritten in place on a terminal, plain lines (every few seconds)
 // otherwise, so logs from CI or cron stay readable.

@@ -4,15 +4,15 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "common/stopwatch.hpp"
 #include "render/movie_pipeline.hpp"
 #include "sim/analytic/jeans.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/app/progress_display.hpp"
 #include "sim/run/diagnostics_csv.hpp"
-#include "sim/run/runner.hpp"
+#include "sim/run/driver.hpp"
 #include "sim/run/step_log.hpp"
 #include "sim/scene/build.hpp"
 #include "sim/scene/scene.hpp"
@@ -21,10 +21,6 @@
 namespace sphlab::app {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // M / M_J for every gas cloud (a gas body not relaxed to equilibrium) at the start: the thesis's eq. (63) and the virial form (2K + W = 0
 // for a uniform isothermal sphere), with the isothermal sound speed c_s^2 = P / rho at the
@@ -51,10 +47,8 @@ void report_jeans_ratios(const Scene& scene, const Simulation& sim, ProgressDisp
   }
 }
 
-// Relative change of a conserved vector, against a scale that is never zero.
-double relative_change(const Vec3& now, const Vec3& then, double scale) {
-  return (now - then).norm() / scale;
-}
+// How often the progress line is refreshed (wall seconds): a terminal redraws it in place.
+constexpr double progress_refresh_seconds = 0.25;
 
 }  // namespace
 
@@ -74,7 +68,7 @@ int run_command(const RunOptions& options) {
   ProgressDisplay display(scene.units);
   display.message(fmt::format("sphlab: {} — {} particles, {} threads", scene.title, scene.particles,
                               omp_get_max_threads()));
-  const auto setup_start = std::chrono::steady_clock::now();
+  const Stopwatch setup_clock;
   InitialState initial =
       build_initial_state(scene, [&](const std::string& line) { display.message("  " + line); });
   Simulation sim(initial.physics, std::move(initial.gas), std::move(initial.points));
@@ -86,7 +80,7 @@ int run_command(const RunOptions& options) {
       "softening {:.3g} {}; set-up {:.1f} s",
       sweeps, start.mean_neighbours, scene.physics.hydro.smoothing.target_neighbours,
       initial.physics.gravity.softening / scene.units.length, scene.units.length_name,
-      seconds_since(setup_start)));
+      setup_clock.seconds()));
 
   report_jeans_ratios(scene, sim, display);
 
@@ -102,52 +96,69 @@ int run_command(const RunOptions& options) {
   DiagnosticsCsv csv(folder / "diagnostics.csv");
   StepLog step_log(folder / "steps.log");
 
-  const RunPlan plan{scene.end_time, scene.output_interval, scene.max_energy_error};
-  const RunOutcome outcome = run_to_end(
-      sim, plan, csv, step_log,
-      [&](const Simulation& s, int) { pipeline.submit(views.view(s)); },
-      [&](const Progress& p) { display.update(p); });
+  const Schedule schedule{.start = sim.time(),
+                          .interval = scene.output_interval,
+                          .end = scene.end_time,
+                          .landing = Schedule::Landing::outputs};
+  const HealthLimits limits{.max_energy_error = scene.max_energy_error};
+  const Stopwatch run_clock;
+  Progress progress{.end_time = scene.end_time};
+  double last_report = -1;
+  auto report = [&](const Simulation& s, bool finished) {
+    progress.time = s.time();
+    progress.steps = s.steps();
+    progress.particles = s.gas().size();
+    progress.wall_seconds = run_clock.seconds();
+    progress.finished = finished;
+    const double done = (s.time() - schedule.start) / (scene.end_time - schedule.start);
+    progress.eta_seconds = finished ? 0 : done > 0.01 ? progress.wall_seconds * (1 - done) / done : -1;
+    display.update(progress);
+  };
+  Observer observer;
+  observer.on_step = [&](Simulation& s, const StepRecord& step) {
+    step_log.write(step);
+    if (const double wall = run_clock.seconds(); wall - last_report >= progress_refresh_seconds) {
+      last_report = wall;
+      report(s, false);
+    }
+    return Verdict::go_on;
+  };
+  observer.on_output = [&](Simulation& s, int, const Diagnostics& d) {
+    csv.write(d, s.steps(), s.gas().size());
+    pipeline.submit(views.view(s));
+    ++progress.outputs;
+    return Verdict::go_on;
+  };
+  const DriveOutcome outcome = drive(sim, schedule, limits, observer);
+  report(sim, true);
   display.finish();
   pipeline.finish();
   csv.commit();
   step_log.commit();
 
   const render::PipelineStats video = pipeline.stats();
-  const Diagnostics& a = outcome.first;
-  const Diagnostics& b = outcome.last;
-  double momentum_scale = 0, mass = 0;
-  for (std::size_t i = 0; i < sim.gas().size(); ++i) {
-    momentum_scale += sim.gas().mass[i] * sim.gas().velocity[i].norm();
-    mass += sim.gas().mass[i];
-  }
-  for (const auto& p : sim.points())
-    if (!p.fixed) momentum_scale += p.mass * p.velocity.norm();
-  const double energy_scale =
-      std::abs(a.kinetic_energy) + std::abs(a.internal_energy) + std::abs(a.potential_energy);
+  const ConservationErrors errors = conservation_errors(outcome.first, outcome.last);
   fmt::print(
       "sphlab: wrote {} ({} frames, {:.1f} s at {} fps), {} and steps.log\n"
       "  {} steps, {:.3g} particle-force evaluations/s on {} threads, run {:.1f} s\n"
       "  render {:.1f} frames/s, encode {:.1f} frames/s, simulation waited {:.2f} s for the "
       "encoder\n"
       "  energy error |E - E0| / (|E_kin| + |E_int| + |E_pot|)_0 = {:.2e} (accretion counted); "
-      "momentum change "
-      "|p - p0| / sum m|v| = {:.2e}; angular momentum change |L - L0| / |L0| = {:.2e}\n",
+      "momentum change |p - p0| / sqrt(2 M E_s) = {:.2e}; angular momentum change "
+      "|L - L0| / max(sqrt(2 E_s sum m x^2), |L0|) = {:.2e}\n",
       movie.video.output.string(), video.frames_done, video.frames_done / double(scene.fps),
       scene.fps, (folder / "diagnostics.csv").string(), outcome.steps,
       outcome.particle_steps / std::max(outcome.wall_seconds, 1e-9), omp_get_max_threads(),
       outcome.wall_seconds, video.frames_done / std::max(video.render_seconds, 1e-9),
       video.frames_done / std::max(video.encode_seconds, 1e-9), video.submit_blocked_seconds,
-      std::abs(b.conserved_energy() - a.conserved_energy()) / energy_scale,
-      relative_change(b.momentum, a.momentum, std::max(momentum_scale, 1e-300)),
-      relative_change(b.angular_momentum, a.angular_momentum,
-                      std::max(a.angular_momentum.norm(), 1e-300)));
+      errors.energy, errors.momentum, errors.angular_momentum);
   if (sim.accreted_particles() > 0) {
     const Simulation::AccretionBalance balance = sim.accretion_balance();
     fmt::print("  sinks: {} formed, {} gas particles accreted; the merges changed total mass by "
                "{:.1e} and linear momentum by {:.1e} (relative, largest single step)\n",
                sim.sinks_formed(), sim.accreted_particles(), balance.mass, balance.momentum);
   }
-  if (!outcome.stable) {
+  if (!outcome.stable()) {
     fmt::print(stderr, "sphlab: the run went unstable and stopped: {}\n", outcome.diagnosis);
     fmt::print(stderr, "sphlab: kept the movie and diagnostics up to the last good output\n");
     return 3;

@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "sim/ic/sphere.hpp"
-#include "sim/run/simulation.hpp"
+#include "sim/run/driver.hpp"
 
 namespace sphlab::ic {
 
@@ -54,16 +54,18 @@ RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
   }
   const double t_min = settings.min_dynamical_times * report.dynamical_time;
   const double t_max = settings.max_dynamical_times * report.dynamical_time;
-  while (sim.time() < t_max) {
-    sim.step(std::numeric_limits<double>::infinity());
-    if (impose) impose_internal_energy(sim.gas(), settings);
-    const Diagnostics d = sim.diagnostics();
+  Observer observer;
+  observer.on_step = [&](Simulation& s, const StepRecord&) {
+    if (impose) impose_internal_energy(s.gas(), settings);
+    const Diagnostics d = s.diagnostics();
     report.kinetic_ratio = d.kinetic_energy / std::abs(d.potential_energy);
-    if (sim.time() >= t_min && report.kinetic_ratio < settings.kinetic_ratio) {
-      report.converged = true;
-      break;
-    }
-  }
+    report.converged = s.time() >= t_min && report.kinetic_ratio < settings.kinetic_ratio;
+    return report.converged ? Verdict::stop : Verdict::go_on;
+  };
+  // The drag takes energy out by design: no energy bound, but a state gone non-finite or a
+  // collapsed step ends the relaxation.
+  drive(sim, {.end = t_max, .landing = Schedule::Landing::none},
+        {.max_energy_error = std::numeric_limits<double>::infinity()}, observer);
   report.time = sim.time();
   report.steps = sim.steps();
 

@@ -397,6 +397,8 @@ Diagnostics Simulation::diagnostics() const {
     const Vec3& v = gas_.velocity[i];
     d.kinetic_energy += 0.5 * m * v.squaredNorm();
     d.internal_energy += m * gas_.internal_energy[i];
+    d.mass += m;
+    d.mass_moment += m * gas_.position[i].squaredNorm();
     d.momentum += m * v;
     d.angular_momentum += m * gas_.position[i].cross(v);
     neighbours += gas_.neighbour_count[i];
@@ -407,6 +409,8 @@ Diagnostics Simulation::diagnostics() const {
   for (const auto& point : points_) {
     if (point.fixed) continue;
     d.kinetic_energy += 0.5 * point.mass * point.velocity.squaredNorm();
+    d.mass += point.mass;
+    d.mass_moment += point.mass * point.position.squaredNorm();
     d.momentum += point.mass * point.velocity;
     d.angular_momentum += point.mass * point.position.cross(point.velocity) + point.spin;
   }

@@ -5,31 +5,13 @@
 #include "sim/core/active_set.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
+#include "sim/run/diagnostics.hpp"
 #include "sim/timestep/individual_step.hpp"
 #include "sim/timestep/time_bins.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
 
 namespace sphlab {
-
-// Conserved quantities and health of the state, all SI.
-struct Diagnostics {
-  double time = 0;
-  double dt = 0;
-  double kinetic_energy = 0;
-  double internal_energy = 0;
-  double potential_energy = 0;
-  double accreted_energy = 0;  // removed with gas absorbed by point masses, cumulative
-  double total_energy() const { return kinetic_energy + internal_energy + potential_energy; }
-  // What the discretisation conserves: the energy now plus what accretion took out.
-  double conserved_energy() const { return total_energy() + accreted_energy; }
-  Vec3 momentum = Vec3::Zero();
-  Vec3 angular_momentum = Vec3::Zero();  // about the origin, point-mass spins included
-  double mean_neighbours = 0;
-  double min_smoothing_length = 0;
-  double max_smoothing_length = 0;
-  double max_density = 0;
-};
 
 // Advances gas particles and point masses with the modules the configuration turns on.
 // A step: move the particles (Beeman's predictor, or the leapfrog's drift), then for the

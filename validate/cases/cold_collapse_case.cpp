@@ -76,7 +76,7 @@ ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& s
   const double t_ff = analytic::free_fall_time(mean_density, unit_G);
   ColdCollapseResult out;
   double r10 = 0, r50 = 0, r90 = 0;
-  const RunResult result = advance(sim, 0.95 * t_ff, 0.01 * t_ff, [&](const Simulation& s) {
+  const DriveOutcome result = advance(sim, 0.95 * t_ff, 0.01 * t_ff, [&](const Simulation& s) {
     const double a = lagrangian_radius(s.gas(), 0.1), b = lagrangian_radius(s.gas(), 0.5),
                  c = lagrangian_radius(s.gas(), 0.9);
     if (out.t.empty()) r10 = a, r50 = b, r90 = c;
@@ -101,7 +101,7 @@ ColdCollapseResult cold_collapse(Context& context, const ColdCollapseSettings& s
         "jeans_cold_collapse", fmt::format("N{}", settings.particles),
         fmt::format("cold collapse, N = {}, to {:.2f} t_ff", settings.particles,
                     sim.time() / t_ff),
-        physics, result, {1, 1, 1}));
+        physics, result));
   return out;
 }
 

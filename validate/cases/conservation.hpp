@@ -11,18 +11,13 @@
 
 namespace sphlab::validation {
 
-// The scales the errors are measured against: the system's mass, a length and a speed (e.g. a
-// star's radius and sqrt(G M / R), or an orbit's separation and speed).
-struct RunScales {
-  double mass = 1, length = 1, speed = 1;
-};
-
-// The run's errors (start to end) and its method-dependent bounds (conservation.cpp says why).
+// The run's errors from its first to its last state (sim/run/diagnostics.hpp's
+// conservation_errors) and its method-dependent bounds (conservation.cpp says why).
 ConservationRecord conservation_record(std::string case_name, std::string run,
                                        std::string description, const PhysicsConfig& physics,
-                                       const RunResult& result, const RunScales& scales);
+                                       const DriveOutcome& result);
 
-// A words-only description of the methods, e.g. "fmm (theta 0.34), poly6/spiky, C = 0.3".
+// A words-only description of the methods, e.g. "fmm (theta 0.34), poly6/spiky, Beeman C = 0.3".
 std::string describe_methods(const PhysicsConfig& physics);
 
 // The conservation case: three checks (energy, momentum, angular momentum) per recorded run.

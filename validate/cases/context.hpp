@@ -19,11 +19,10 @@ namespace sphlab::validation {
 struct ConservationRecord {
   std::string case_name, run;  // e.g. "polytrope_equilibrium", "n1_N1000" (an identifier)
   std::string description;     // e.g. "n = 1, N = 1000, held for 20 t_dyn"
-  std::string methods;         // e.g. "fmm theta 0.34, Beeman C 0.3"
+  std::string methods;         // e.g. "fmm (theta 0.34), poly6/spiky, Beeman C = 0.3"
   long steps = 0;
-  double energy_error = 0;            // |dE| / (|E_kin| + |E_int| + |E_pot|) at the start
-  double momentum_error = 0;          // |dP| / (M v_scale)
-  double angular_momentum_error = 0;  // |dL| / (M R v_scale + sum m |r x v|)
+  // Relative errors, as sim/run/diagnostics.hpp's conservation_errors defines them.
+  double energy_error = 0, momentum_error = 0, angular_momentum_error = 0;
   double energy_bound = 0, momentum_bound = 0, angular_momentum_bound = 0;
   std::string energy_reason, momentum_reason, angular_momentum_reason;
 };

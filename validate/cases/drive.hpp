@@ -2,33 +2,20 @@
 
 // Stepping a simulation through a validation run, sampling it at fixed times.
 #include <functional>
-#include <string>
 
-#include "sim/run/simulation.hpp"
+#include "common/stopwatch.hpp"
+#include "sim/run/driver.hpp"
 
 namespace sphlab::validation {
 
-struct RunResult {
-  Diagnostics first, last;
-  long steps = 0;
-  double seconds = 0;   // wall time of the stepping
-  bool finite = true;   // false: the state went non-finite and the run stopped there
-  bool stopped_early = false;  // the sampler asked to stop
-};
+// Steps `sim` through the driver to `end_time`, landing exactly on t0 + k * interval and on
+// `end_time`, where `sample` is called (at the start too); stops early when `sample` returns
+// false. The cases measure their own failures (a blow-up is what some of them look for), so no
+// energy bound applies: only a state gone non-finite or a collapsed time step stop a run.
+DriveOutcome advance(Simulation& sim, double end_time, double interval,
+                     const std::function<bool(const Simulation&)>& sample);
 
-// Steps `sim` to `end_time`, landing exactly on t0 + k * interval, where `sample` is called (at
-// the start too); stops early when `sample` returns false or the state goes non-finite.
-RunResult advance(Simulation& sim, double end_time, double interval,
-                  const std::function<bool(const Simulation&)>& sample);
-
-// Seconds since a start, for the checks' timings.
-class Stopwatch {
- public:
-  Stopwatch();
-  double seconds() const;
-
- private:
-  double start_;
-};
+// The health limits of validation runs: no energy bound.
+HealthLimits validation_limits();
 
 }  // namespace sphlab::validation

@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <numeric>
 
 #include "common/constants.hpp"
 #include "sim/analytic/collapse.hpp"
 #include "sim/ic/distributions.hpp"
-#include "sim/run/runner.hpp"
+#include "sim/run/driver.hpp"
 #include "validate/cases/cases.hpp"
 #include "validate/cases/checks.hpp"
 #include "validate/cases/drive.hpp"
@@ -22,12 +21,6 @@ namespace sphlab::validation {
 namespace {
 
 using constants::pi;
-
-// A scratch diagnostics file for runner.hpp's run_to_end (the blow-up detector writes one);
-// DiagnosticsCsv removes it unless committed.
-std::filesystem::path scratch_csv(const std::string& name) {
-  return std::filesystem::temp_directory_path() / fmt::format("sphlab-validate-{}.csv", name);
-}
 
 // The neighbour count of every particle: the others within its support radius h_i (brute force).
 std::vector<double> neighbour_counts(const Particles& p) {
@@ -58,8 +51,8 @@ report::Case failure_courant(Context& context) {
   c.description =
       "The relaxed n = 1 star of polytrope_equilibrium (N = 1000) held for 5 t_dyn with the "
       "Courant number C_0 of all three limiters (thesis §7.2, eq. 55-59) raised step by step. "
-      "Each run goes through the program's run loop (sim/run/runner.hpp), whose blow-up "
-      "detector stops a run whose state goes non-finite, whose time step collapses, or whose "
+      "Each run goes through the program's driver (sim/run/driver.hpp) with the health limits "
+      "of `sphlab run`: its blow-up detector stops a run whose state goes non-finite, whose time step collapses, or whose "
       "total energy jumps by more than 10 % of its scale, and says why.";
   const RelaxedStar& star = context.relaxed_star({1.0, 1000, {}});
   const std::vector<double> courants = {0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.5, 2.5, 4.0};
@@ -72,22 +65,13 @@ report::Case failure_courant(Context& context) {
     physics.timestep.courant = courant;
     Simulation sim(physics, star.particles, {});
     sim.initialise(true);
-    RunPlan plan;
-    plan.end_time = 5;
-    plan.output_interval = 0.25;
-    DiagnosticsCsv csv(scratch_csv("courant"));
-    StepLog step_log(scratch_csv("courant_steps"));
-    const RunOutcome outcome = run_to_end(sim, plan, csv, step_log, [](const Simulation&, int) {},
-                                          [](const Progress&) {});
-    const double scale = std::abs(outcome.first.kinetic_energy) +
-                         std::abs(outcome.first.internal_energy) +
-                         std::abs(outcome.first.potential_energy);
-    const double error =
-        std::abs(outcome.last.conserved_energy() - outcome.first.conserved_energy()) / scale;
+    const DriveOutcome outcome =
+        drive(sim, {.start = sim.time(), .interval = 0.25, .end = 5}, HealthLimits{}, {});
+    const double error = conservation_errors(outcome.first, outcome.last).energy;
     tried.push_back(courant);
     energy_errors.push_back(std::max(error, 1e-9));
-    stable_flags.push_back(outcome.stable ? 1.0 : 0.0);
-    if (outcome.stable) {
+    stable_flags.push_back(outcome.stable() ? 1.0 : 0.0);
+    if (outcome.stable()) {
       largest_stable = courant;
     } else {
       first_unstable = courant;
@@ -284,11 +268,13 @@ report::Case failure_barnes_hut_momentum(Context& context) {
     Simulation sim(physics, cloud, {});
     sim.initialise();
     std::vector<double> steps, drift;
-    for (int step = 1; step <= 200; ++step) {
-      sim.step(1e30);
-      steps.push_back(step);
-      drift.push_back(std::max(sim.diagnostics().momentum.norm(), 1e-20));
-    }
+    Observer sampler;
+    sampler.on_step = [&](Simulation& s, const StepRecord& step) {
+      steps.push_back(static_cast<double>(step.step));
+      drift.push_back(std::max(s.diagnostics().momentum.norm(), 1e-20));
+      return step.step < 200 ? Verdict::go_on : Verdict::stop;
+    };
+    drive(sim, {.landing = Schedule::Landing::none}, validation_limits(), sampler);
     final_drift.push_back(drift.back());
     chart.series.push_back(line(name, steps, drift));
   }

@@ -54,7 +54,7 @@ JeansRun run_sphere(Context& context, const JeansSettings& settings, double mass
   JeansRun run;
   run.mass_ratio = mass_ratio;
   const double start = lagrangian_radius(sim.gas(), 0.5);
-  const RunResult result =
+  const DriveOutcome result =
       advance(sim, settings.end_free_fall_times * t_ff, 0.02 * t_ff, [&](const Simulation& s) {
         const double radius = lagrangian_radius(s.gas(), 0.5) / start;
         run.t.push_back(s.time() / t_ff);
@@ -72,7 +72,7 @@ JeansRun run_sphere(Context& context, const JeansSettings& settings, double mass
         conservation_record("jeans_collapse", fmt::format("M{:g}MJ", mass_ratio),
                             fmt::format("isothermal sphere M = {:g} M_J, N = {}, to {:.2f} t_ff",
                                         mass_ratio, settings.particles, sim.time() / t_ff),
-                            physics, result, {1, 1, 1}));
+                            physics, result));
   return run;
 }
 

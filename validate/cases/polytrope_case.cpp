@@ -119,7 +119,7 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
         points(fmt::format("n = {:g}, N = {}", run.index, run.particles), binned.radius, sph_rho));
 
     std::vector<double> t, radius, centre;
-    const RunResult result =
+    const DriveOutcome result =
         advance(sim, settings.hold_dynamical_times, 0.25, [&](const Simulation& s) {
           t.push_back(s.time());
           radius.push_back(lagrangian_radius(s.gas(), 0.9));
@@ -178,7 +178,7 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
     context.record(conservation_record(
         c.name, fmt::format("{}_N{}", label, run.particles),
         fmt::format("n = {:g} star, N = {}, held {:g} t_dyn", run.index, run.particles, end),
-        physics, result, {1, 1, 1}));
+        physics, result));
   }
   c.charts = {profiles, drift};
   return c;

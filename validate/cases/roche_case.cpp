@@ -98,7 +98,7 @@ RocheOutcome roche_orbit(Context& context, const RocheSettings& settings, double
   RocheOutcome out;
   out.distance = distance;
   const double softening = physics.gravity.softening;
-  const RunResult result =
+  const DriveOutcome result =
       advance(sim, settings.orbits * period, 0.25 * period, [&](const Simulation& s) {
         out.t.push_back(s.time() / period);
         out.bound.push_back(bound_mass_fraction(s.gas(), physics.gravity.G, softening,
@@ -113,7 +113,7 @@ RocheOutcome roche_orbit(Context& context, const RocheSettings& settings, double
         "roche_breakup", fmt::format("d{:g}", distance),
         fmt::format("moon at {:g} d_Roche, N = {}, {:g} orbits", distance, settings.particles,
                     settings.orbits),
-        physics, result, {planet_mass + 1.0, d, speed}));
+        physics, result));
   return out;
 }
 
