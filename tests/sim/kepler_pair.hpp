@@ -3,11 +3,12 @@
 
 #include <cmath>
 
+#include "common/constants.hpp"
 #include "sim/run/simulation.hpp"
 
 namespace sphlab::testing {
 
-inline constexpr double pi = 3.14159265358979323846;
+using constants::pi;
 
 // Unit masses, G = 1, semi-major axis 1, eccentricity 0.5, started at apocentre; fixed steps of
 // one `steps_per_orbit`-th of the period.
