@@ -36,6 +36,7 @@ add_library(sphlab_sim STATIC
   ic/collision.cpp
   ic/cloud.cpp
   ic/relax_cache.cpp
+  ic/relax_key.cpp
   sinks/accretion.cpp
   sinks/formation.cpp
   run/simulation.cpp

@@ -2,20 +2,24 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
+#include "common/stopwatch.hpp"
 #include "sim/ic/cloud.hpp"
 #include "sim/ic/collision.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/ic/relax_cache.hpp"
+#include "sim/ic/relax_key.hpp"
 #include "sim/ic/sphere.hpp"
 
 namespace sphlab {
 
 namespace {
+
+// The turbulent velocity field of body k is drawn from seed + turbulence_seed_offset + k, a
+// stream apart from the lattices' seed + k for any scene of fewer bodies than this.
+constexpr std::uint64_t turbulence_seed_offset = 1000;
 
 // Gravity softening: the scene's factor times the mean initial smoothing length (thesis §6.1:
 // "one generally set epsilon equal to the smoothing length h"). One length for every pair, fixed
@@ -33,43 +37,6 @@ double softening_length(const Scene& scene) {
   return scene.softening_factor * h_sum / static_cast<double>(count);
 }
 
-// Everything a relaxed body depends on, written exactly: the cache key. Bump the version when
-// the lattice or the relaxation changes what they produce.
-std::string relaxation_key(const ic::SphereSpec& sphere, const PhysicsConfig& physics,
-                           const ic::RelaxSettings& relax) {
-  using ic::exact;
-  std::string eos = std::visit(
-      [](const auto& law) {
-        using Law = std::decay_t<decltype(law)>;
-        if constexpr (std::is_same_v<Law, eos::Polytrope>)
-          return "polytrope K=" + exact(law.K) + " n=" + exact(law.n);
-        else if constexpr (std::is_same_v<Law, eos::Isothermal>)
-          return "isothermal c=" + exact(law.sound_speed);
-        else if constexpr (std::is_same_v<Law, eos::Barotropic>)
-          return "barotropic c=" + exact(law.sound_speed) + " rho_crit=" + exact(law.critical_density) +
-                 " gamma=" + exact(law.gamma);
-        else if constexpr (std::is_same_v<Law, eos::IdealGas>)
-          return "ideal_gas gamma=" + exact(law.gamma);
-        else
-          return "wada_kokubo gamma=" + exact(law.gamma) + " C=" + exact(law.C) + " n=" + exact(law.n);
-      },
-      physics.eos);
-  const auto& h = physics.hydro;
-  return fmt::format(
-      "relax-v1 particles={} mass={} radius={} profile={} neighbours={} seed={} eos={} "
-      "h_min={} h_max={} viscosity={} alpha={} beta={} eta2={} G={} softening={} gravity={} "
-      "leaf={} courant={} velocity_limiter={} ratio={} min={} max={} damping={}",
-      sphere.particles, exact(sphere.mass), exact(sphere.radius),
-      sphere.polytrope_index ? exact(*sphere.polytrope_index) : "uniform",
-      exact(sphere.target_neighbours), sphere.seed, eos, exact(h.smoothing.h_min),
-      exact(h.smoothing.h_max), h.viscosity_enabled, exact(h.viscosity.alpha),
-      exact(h.viscosity.beta), exact(h.viscosity.eta2), exact(physics.gravity.G),
-      exact(physics.gravity.softening), gravity::method_name(physics.gravity.method),
-      physics.leaf_size, exact(physics.timestep.courant), physics.timestep.velocity_limiter,
-      exact(relax.kinetic_ratio), exact(relax.min_dynamical_times),
-      exact(relax.max_dynamical_times), exact(relax.damping_dynamical_times));
-}
-
 // A gas body: from the lattice, relaxed (or from the cache), centred on the origin.
 Particles relaxed_body(const Scene& scene, const BodySpec& spec, std::size_t index,
                        const PhysicsConfig& physics,
@@ -84,23 +51,24 @@ Particles relaxed_body(const Scene& scene, const BodySpec& spec, std::size_t ind
   if (!spec.relax) return ic::lattice_sphere(sphere);
 
   const ic::RelaxCache cache;
-  const std::string key = relaxation_key(sphere, physics, spec.relax_settings);
-  if (scene.cache_relaxed_bodies)
-    if (auto cached = cache.load(key)) {
+  const std::optional<std::string> key = ic::relaxation_key(sphere, physics, spec.relax_settings);
+  const bool cached_body = scene.cache_relaxed_bodies && key;
+  if (cached_body)
+    if (auto cached = cache.load(*key)) {
       log(fmt::format("{} ({} particles): relaxed body from {}", spec.name, cached->size(),
-                      cache.path_for(key).string()));
+                      cache.path_for(*key).string()));
       return std::move(*cached);
     }
   Particles body = ic::lattice_sphere(sphere);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const ic::RelaxReport report = ic::relax_body(body, physics, spec.radius, spec.relax_settings);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = clock.seconds();
   log(fmt::format("relaxed {} ({} particles): {:.1f} dynamical times, {} steps, "
                   "E_kin/|E_pot| = {:.1e}{}, {:.1f} s",
                   spec.name, body.size(), report.time / report.dynamical_time, report.steps,
                   report.kinetic_ratio, report.converged ? "" : " (not converged)", wall));
-  if (scene.cache_relaxed_bodies && report.converged && cache.store(key, body))
-    log(fmt::format("  cached as {}", cache.path_for(key).string()));
+  if (cached_body && report.converged && cache.store(*key, body))
+    log(fmt::format("  cached as {}", cache.path_for(*key).string()));
   return body;
 }
 
@@ -152,7 +120,7 @@ InitialState build_initial_state(const Scene& scene,
                         setup.time_to_contact));
     }
     const double virial_speed = std::sqrt(state.physics.gravity.G * spec.mass / spec.radius);
-    ic::add_turbulence(body, spec.turbulence * virial_speed, spec.radius, scene.seed + 1000 + index);
+    ic::add_turbulence(body, spec.turbulence * virial_speed, spec.radius, scene.seed + turbulence_seed_offset + index);
     if (spec.rotation > 0)
       ic::add_rotation(body, ic::rotation_for_energy_ratio(spec.rotation, spec.mass, spec.radius,
                                                            state.physics.gravity.G));

@@ -9,6 +9,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_time_bins.cpp
     test_leapfrog.cpp
     test_driver.cpp
+    test_relax_key.cpp
     test_gravity.cpp
     test_initial_conditions.cpp
     test_scene.cpp
