@@ -172,8 +172,9 @@ double Simulation::allowed_dt() const {
   }
   if (settings.max_dt > 0) dt = std::min(dt, settings.max_dt);
   // Beeman's variable-step predictor (eq. 60 generalised) scales the change in acceleration by
-  // dt / dt_previous: after a short step that lands on an output time, a step 15x longer blew up
-  // a collapsing core in the validation runs. Growth of at most 2x per step keeps it tame.
+  // dt / dt_previous, so a long step after a short one (one that landed on an output time)
+  // amplifies the noise in a - a_old by their ratio; growth of at most 2x per step keeps the
+  // predictor within its second-order error.
   if (!leapfrog() && dt_previous_ > 0) dt = std::min(dt, 2 * dt_previous_);
   return dt;
 }

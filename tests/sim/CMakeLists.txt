@@ -10,6 +10,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_leapfrog.cpp
     test_driver.cpp
     test_relax_key.cpp
+    test_sink_formation.cpp
     test_gravity.cpp
     test_initial_conditions.cpp
     test_scene.cpp

@@ -8,14 +8,15 @@
 
 namespace sphlab::validation {
 
+// Cases fill it by designated initialisers; what they leave out keeps these defaults.
 struct CheckSpec {
-  std::string name, metric, unit;
+  std::string name = {}, metric = {}, unit = {};
   double value = report::not_a_number;
   report::Comparison comparison = report::Comparison::at_most;
   double tolerance = report::not_a_number;
   double expected = 0;
-  std::string reason;   // why this tolerance
-  std::string verdict;  // empty: judge() writes one
+  std::string reason = {};   // why this tolerance
+  std::string verdict = {};  // empty: judge() writes one
   double seconds = 0;
   double noise = 0.05;
 };

@@ -120,17 +120,26 @@ report::Case cold_collapse_case(Context& context, const ColdCollapseSettings& se
       settings.particles, settings.softening, fit_floor, fit_floor);
   const ColdCollapseResult run = cold_collapse(context, settings);
   c.checks.push_back(make_check(
-      {"collapse_time", "fitted collapse time of the 90 %-mass radius, t_c / t_ff", "",
-       run.collapse_time, report::Comparison::within, 0.05, 1,
-       "the issue's bound; softening and discreteness shift it far less (softening 0.2 % of the "
-       "pull at the fit's end, the lattice's edge shell a fraction of a spacing)",
-       "", run.seconds, 0.2}));
+      {.name = "collapse_time",
+       .metric = "fitted collapse time of the 90 %-mass radius, t_c / t_ff",
+       .value = run.collapse_time,
+       .comparison = report::Comparison::within,
+       .tolerance = 0.05,
+       .expected = 1,
+       .reason = "5 % of t_ff; softening and discreteness shift it far less (softening 0.2 % of "
+                 "the pull at the fit's end, the lattice's edge shell a fraction of a spacing)",
+       .seconds = run.seconds,
+       .noise = 0.2}));
   c.checks.push_back(make_check(
-      {"radius_curve", "rms |R_90/R_90(0) - analytic| for t <= 0.9 t_ff", "", run.curve_error,
-       report::Comparison::at_most, 0.02, 0,
-       "a 5 % error in the collapse time shifts the curve by up to 0.05 (dR/d tau ~ 1 near "
-       "0.9 t_ff); a homologous collapse at the right rate stays within 0.02",
-       "", 0, 0.2}));
+      {.name = "radius_curve",
+       .metric = "rms |R_90/R_90(0) - analytic| for t <= 0.9 t_ff",
+       .value = run.curve_error,
+       .comparison = report::Comparison::at_most,
+       .tolerance = 0.02,
+       .reason =
+           "a 5 % error in the collapse time shifts the curve by up to 0.05 (dR/d tau ~ 1 near "
+           "0.9 t_ff); a homologous collapse at the right rate stays within 0.02",
+       .noise = 0.2}));
   std::vector<double> tau, exact;
   for (int k = 0; k <= 100; ++k) {
     tau.push_back(0.0095 * k);

@@ -1,5 +1,5 @@
 // Where methods fail: each study runs a method outside its range on purpose, detects the failure
-// with a measure, and states a verdict (issue 6, item 5).
+// with a measure, and states a verdict.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -80,17 +80,23 @@ report::Case failure_courant(Context& context) {
     }
   }
   c.checks.push_back(make_check(
-      {"blow_up_detected", "Courant number at which the blow-up detector stopped the run", "",
-       first_unstable, report::Comparison::at_least, 0.4, 0,
-       "the scan must reach an unstable C_0 and the detector must stop it; the code's default "
-       "0.3 (thesis §7.2.1) must itself be stable",
-       std::isfinite(first_unstable)
-           ? fmt::format("Largest stable C_0 = {:g}; at {:g} the run stopped: {}.",
-                         largest_stable, first_unstable, diagnosis)
-           : fmt::format("No run up to C_0 = {:g} went unstable, so the detector was not "
-                         "exercised.",
-                         courants.back()),
-       clock.seconds(), 0.5}));
+      {.name = "blow_up_detected",
+       .metric = "Courant number at which the blow-up detector stopped the run",
+       .value = first_unstable,
+       .comparison = report::Comparison::at_least,
+       .tolerance = 0.4,
+       .reason =
+           "the scan must reach an unstable C_0 and the detector must stop it; the code's default "
+           "0.3 (thesis §7.2.1) must itself be stable",
+       .verdict =
+           std::isfinite(first_unstable)
+               ? fmt::format("Largest stable C_0 = {:g}; at {:g} the run stopped: {}.",
+                             largest_stable, first_unstable, diagnosis)
+               : fmt::format("No run up to C_0 = {:g} went unstable, so the detector was not "
+                             "exercised.",
+                             courants.back()),
+       .seconds = clock.seconds(),
+       .noise = 0.5}));
   c.charts = {{"Energy error against Courant number", "C_0", "|dE| / E scale over the run",
                false, true,
                {points("runs (last good output)", tried, energy_errors),
@@ -137,14 +143,19 @@ report::Case failure_no_viscosity(Context& context) {
   const double with = collide(true);
   const double without = collide(false);
   c.checks.push_back(make_check(
-      {"interpenetration", "cross-body nearest-neighbour fraction without viscosity / with it",
-       "", without / std::max(with, 1e-3), report::Comparison::at_least, 2, 0,
-       "without viscosity the bodies' particles must mix measurably more (twice as many "
-       "cross-body neighbours) for the failure to be detected",
-       fmt::format("Without viscosity {:.1f} % of the particles have a nearest neighbour from "
-                   "the other star, with it {:.1f} %: pressure alone lets them interpenetrate.",
-                   100 * without, 100 * with),
-       clock.seconds(), 0.3}));
+      {.name = "interpenetration",
+       .metric = "cross-body nearest-neighbour fraction without viscosity / with it",
+       .value = without / std::max(with, 1e-3),
+       .comparison = report::Comparison::at_least,
+       .tolerance = 2,
+       .reason = "without viscosity the bodies' particles must mix measurably more (twice as many "
+                 "cross-body neighbours) for the failure to be detected",
+       .verdict =
+           fmt::format("Without viscosity {:.1f} % of the particles have a nearest neighbour from "
+                       "the other star, with it {:.1f} %: pressure alone lets them interpenetrate.",
+                       100 * without, 100 * with),
+       .seconds = clock.seconds(),
+       .noise = 0.3}));
   c.charts = {{"Interpenetration of colliding stars", "artificial viscosity (1 on, 0 off)",
                "cross-body nearest-neighbour fraction", false, false,
                {points("largest over the run", {1, 0}, {with, without})},
@@ -173,15 +184,21 @@ report::Case failure_poly6_pressure(Context& context) {
   const std::vector<double> r_spiky = ratios(spiky), r_poly6 = ratios(poly6);
   const double paired_spiky = fraction_below(r_spiky, 0.5), paired_poly6 = fraction_below(r_poly6, 0.5);
   c.checks.push_back(make_check(
-      {"pairing", "fraction of particles with nearest neighbour < 0.5 spacing, poly6 pressure "
-                  "gradient", "",
-       paired_poly6, report::Comparison::at_least, std::max(0.05, 5 * paired_spiky), 0,
-       "pairing shows as a separate population near 0: at least 5 % of the particles, and five "
-       "times the spiky star's fraction",
-       fmt::format("With poly6's gradient {:.1f} % of the particles sit closer than half a "
-                   "spacing to a neighbour, against {:.1f} % with spiky's: they pair.",
-                   100 * paired_poly6, 100 * paired_spiky),
-       clock.seconds(), 0.3}));
+      {.name = "pairing",
+       .metric = "fraction of particles with nearest neighbour < 0.5 spacing, poly6 pressure "
+                 "gradient",
+       .value = paired_poly6,
+       .comparison = report::Comparison::at_least,
+       .tolerance = std::max(0.05, 5 * paired_spiky),
+       .reason =
+           "pairing shows as a separate population near 0: at least 5 % of the particles, and five "
+           "times the spiky star's fraction",
+       .verdict =
+           fmt::format("With poly6's gradient {:.1f} % of the particles sit closer than half a "
+                       "spacing to a neighbour, against {:.1f} % with spiky's: they pair.",
+                       100 * paired_poly6, 100 * paired_spiky),
+       .seconds = clock.seconds(),
+       .noise = 0.3}));
   const Histogram hs = histogram(r_spiky, 0, 1.6, 32), hp = histogram(r_poly6, 0, 1.6, 32);
   c.charts = {{"Nearest-neighbour distances", "nearest-neighbour distance / (m/rho)^(1/3)",
                "fraction of particles", false, false,
@@ -218,14 +235,20 @@ report::Case failure_global_smoothing(Context& context) {
   const Spread a = spread(counts_adaptive), g = spread(counts_global);
   const double width_a = a.deviation / a.mean, width_g = g.deviation / g.mean;
   c.checks.push_back(make_check(
-      {"histogram_width", "relative width of the neighbour-count histogram, global h / adaptive",
-       "", width_g / width_a, report::Comparison::at_least, 3, 0,
-       "adaptive h holds the count near 57 to within discreteness (~10 %); a global h follows "
-       "the density contrast of the star, so the width must be several times larger",
-       fmt::format("Neighbour counts: adaptive {:.0f} +- {:.0f}, global h {:.0f} +- {:.0f}: one "
-                   "h undersmooths the envelope and oversmooths the core.",
-                   a.mean, a.deviation, g.mean, g.deviation),
-       clock.seconds(), 0.3}));
+      {.name = "histogram_width",
+       .metric = "relative width of the neighbour-count histogram, global h / adaptive",
+       .value = width_g / width_a,
+       .comparison = report::Comparison::at_least,
+       .tolerance = 3,
+       .reason =
+           "adaptive h holds the count near 57 to within discreteness (~10 %); a global h follows "
+           "the density contrast of the star, so the width must be several times larger",
+       .verdict = fmt::format(
+           "Neighbour counts: adaptive {:.0f} +- {:.0f}, global h {:.0f} +- {:.0f}: one "
+           "h undersmooths the envelope and oversmooths the core.",
+           a.mean, a.deviation, g.mean, g.deviation),
+       .seconds = clock.seconds(),
+       .noise = 0.3}));
   const Histogram ha = histogram(counts_adaptive, 0, 300, 60),
                   hg = histogram(counts_global, 0, 300, 60);
   c.charts = {{"Neighbour counts: adaptive against global h", "neighbours within h",
@@ -241,7 +264,7 @@ report::Case failure_barnes_hut_momentum(Context& context) {
   report::Case c;
   c.name = "failure_barnes_hut_momentum";
   c.description =
-      "The thesis's Figure 39 experiment (issue 3's `sphlab bench momentum`): a cold uniform "
+      "The thesis's Figure 39 experiment (also `sphlab bench momentum`): a cold uniform "
       "cloud of 1000 particles at rest collapses under its own gravity for 200 equal steps over "
       "half a free-fall time; the total momentum per unit mass |P|/M after each step, with "
       "direct summation, Barnes-Hut (theta 0.5) and the fmm cell-cell method. Barnes-Hut's "
@@ -280,20 +303,30 @@ report::Case failure_barnes_hut_momentum(Context& context) {
   }
   const double pairwise = std::max(final_drift[0], final_drift[2]);
   c.checks.push_back(make_check(
-      {"barnes_hut_drift", "|P|/M after 200 steps, Barnes-Hut over the larger of direct and fmm",
-       "", final_drift[1] / pairwise, report::Comparison::at_least, 1e3, 0,
-       "round-off leaves ~1e-16 per step for the pairwise methods; Barnes-Hut's force error of "
-       "~1e-3 does not cancel between particles, so its drift must exceed theirs by orders of "
-       "magnitude",
-       fmt::format("|P|/M after 200 steps: Barnes-Hut {:.2e}, direct {:.2e}, fmm {:.2e}.",
-                   final_drift[1], final_drift[0], final_drift[2]),
-       clock.seconds(), 1.0}));
+      {.name = "barnes_hut_drift",
+       .metric = "|P|/M after 200 steps, Barnes-Hut over the larger of direct and fmm",
+       .value = final_drift[1] / pairwise,
+       .comparison = report::Comparison::at_least,
+       .tolerance = 1e3,
+       .reason =
+           "round-off leaves ~1e-16 per step for the pairwise methods; Barnes-Hut's force error of "
+           "~1e-3 does not cancel between particles, so its drift must exceed theirs by orders of "
+           "magnitude",
+       .verdict =
+           fmt::format("|P|/M after 200 steps: Barnes-Hut {:.2e}, direct {:.2e}, fmm {:.2e}.",
+                       final_drift[1], final_drift[0], final_drift[2]),
+       .seconds = clock.seconds(),
+       .noise = 1.0}));
   c.checks.push_back(make_check(
-      {"fmm_round_off", "|P|/M after 200 steps with fmm", "", final_drift[2],
-       report::Comparison::at_most, 1e-12, 0,
-       "Dehnen's cell-cell interactions act equally and oppositely on both cells: round-off "
-       "only, ~1e-16 per step and particle",
-       "", 0, 1.0}));
+      {.name = "fmm_round_off",
+       .metric = "|P|/M after 200 steps with fmm",
+       .value = final_drift[2],
+       .comparison = report::Comparison::at_most,
+       .tolerance = 1e-12,
+       .reason =
+           "Dehnen's cell-cell interactions act equally and oppositely on both cells: round-off "
+           "only, ~1e-16 per step and particle",
+       .noise = 1.0}));
   c.charts = {chart};
   return c;
 }

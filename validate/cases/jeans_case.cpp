@@ -127,29 +127,32 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
     const bool above = ratio > 1;
     radius_chart.series.push_back(line(fmt::format("M = {:g} M_J", ratio), run.t, run.radius));
     report::Check check = make_check(
-        {fmt::format("M{:g}MJ_{}", ratio, above ? "collapses" : "does_not_collapse"),
-         fmt::format("smallest r_50 / r_50(0) within {:g} t_ff, M = {:g} M_J(virial)",
-                     settings.end_free_fall_times, ratio),
-         "", run.smallest_radius,
-         above ? report::Comparison::at_most : report::Comparison::at_least,
-         settings.collapse_radius, 0,
-         above ? fmt::format("collapse by the case's criterion: the half-mass radius down to "
-                             "{:g} of its start (the mean density inside it up {:.1f}x) within "
-                             "the time",
-                             settings.collapse_radius, std::pow(settings.collapse_radius, -3))
-               : fmt::format("no collapse: the half-mass radius must stay above {:g} of its "
-                             "start (below the Jeans mass it shrinks by ten per cent at most "
-                             "before the sphere expands; above, once it passes 0.9 it goes on "
-                             "to collapse)",
-                             settings.collapse_radius),
-         fmt::format("{} (smallest r_50 {:.3g} of the start{}).",
-                     run.collapsed ? "collapsed" : "did not collapse", run.smallest_radius,
-                     run.collapsed ? fmt::format(", {:g} of it at {:.2f} t_ff; without "
-                                                 "pressure {:.3f} t_ff",
-                                                 settings.collapse_radius, run.collapse_time,
-                                                 analytic::collapse_time_fraction(settings.collapse_radius))
-                                   : ""),
-         run.seconds, 0.2});
+        {.name = fmt::format("M{:g}MJ_{}", ratio, above ? "collapses" : "does_not_collapse"),
+         .metric = fmt::format("smallest r_50 / r_50(0) within {:g} t_ff, M = {:g} M_J(virial)",
+                               settings.end_free_fall_times, ratio),
+         .value = run.smallest_radius,
+         .comparison = above ? report::Comparison::at_most : report::Comparison::at_least,
+         .tolerance = settings.collapse_radius,
+         .reason =
+             above ? fmt::format("collapse by the case's criterion: the half-mass radius down to "
+                                 "{:g} of its start (the mean density inside it up {:.1f}x) within "
+                                 "the time",
+                                 settings.collapse_radius, std::pow(settings.collapse_radius, -3))
+                   : fmt::format("no collapse: the half-mass radius must stay above {:g} of its "
+                                 "start (below the Jeans mass it shrinks by ten per cent at most "
+                                 "before the sphere expands; above, once it passes 0.9 it goes on "
+                                 "to collapse)",
+                                 settings.collapse_radius),
+         .verdict = fmt::format(
+             "{} (smallest r_50 {:.3g} of the start{}).",
+             run.collapsed ? "collapsed" : "did not collapse", run.smallest_radius,
+             run.collapsed ? fmt::format(", {:g} of it at {:.2f} t_ff; without "
+                                         "pressure {:.3f} t_ff",
+                                         settings.collapse_radius, run.collapse_time,
+                                         analytic::collapse_time_fraction(settings.collapse_radius))
+                           : ""),
+         .seconds = run.seconds,
+         .noise = 0.2});
     check.plot_data = {line("r_50", run.t, run.radius)};
     c.checks.push_back(std::move(check));
     scanned.push_back(std::move(run));
@@ -181,27 +184,33 @@ report::Case jeans_case(Context& context, const JeansSettings& settings) {
   }
   const double geometric_middle = std::sqrt(thesis_ratio);  // halfway in log between the forms
   report::Check threshold_check = make_check(
-      {"threshold",
-       "M / M_J(virial) at which the spheres start to collapse (geometric middle of the final "
-       "bracket)",
-       "", threshold, report::Comparison::within, 0.5 * (1 + thesis_ratio),
-       0.5 * (1 - thesis_ratio),
-       fmt::format("between the two estimates, eq. (63)'s ({:.3f} M_J(virial)) and the virial "
-                   "one (1), which differ only in weighing the thermal energy K or 2K against "
-                   "|W| and both assume the sphere stays uniform; the threshold scales as "
-                   "(c_s^2 / G)^(3/2), so a pressure or gravity wrong by a factor moves it out "
-                   "(sound speed halved: 8x)",
-                   thesis_ratio),
-       fmt::format("The code's threshold lies between {:.3g} and {:.3g} M_J(virial) = {:.3g} "
-                   "and {:.3g} M_J(eq. 63): a factor {:.2f} from the virial one and {:.2f} from "
-                   "eq. (63)'s, so nearer {} in log M, for this measure (r_50 down to "
-                   "the criterion within the run).",
-                   below, above, below / thesis_ratio, above / thesis_ratio,
-                   std::max(threshold, 1 / threshold),
-                   std::max(threshold / thesis_ratio, thesis_ratio / threshold),
-                   threshold >= geometric_middle ? "the virial form (5, not 5/2)"
-                                                 : "eq. (63)'s form (5/2, not 5)"),
-       clock.seconds(), 0.2});
+      {.name = "threshold",
+       .metric =
+           "M / M_J(virial) at which the spheres start to collapse (geometric middle of the final "
+           "bracket)",
+       .value = threshold,
+       .comparison = report::Comparison::within,
+       .tolerance = 0.5 * (1 + thesis_ratio),
+       .expected = 0.5 * (1 - thesis_ratio),
+       .reason =
+           fmt::format("between the two estimates, eq. (63)'s ({:.3f} M_J(virial)) and the virial "
+                       "one (1), which differ only in weighing the thermal energy K or 2K against "
+                       "|W| and both assume the sphere stays uniform; the threshold scales as "
+                       "(c_s^2 / G)^(3/2), so a pressure or gravity wrong by a factor moves it out "
+                       "(sound speed halved: 8x)",
+                       thesis_ratio),
+       .verdict = fmt::format(
+           "The code's threshold lies between {:.3g} and {:.3g} M_J(virial) = {:.3g} "
+           "and {:.3g} M_J(eq. 63): a factor {:.2f} from the virial one and {:.2f} from "
+           "eq. (63)'s, so nearer {} in log M, for this measure (r_50 down to "
+           "the criterion within the run).",
+           below, above, below / thesis_ratio, above / thesis_ratio,
+           std::max(threshold, 1 / threshold),
+           std::max(threshold / thesis_ratio, thesis_ratio / threshold),
+           threshold >= geometric_middle ? "the virial form (5, not 5/2)"
+                                         : "eq. (63)'s form (5/2, not 5)"),
+       .seconds = clock.seconds(),
+       .noise = 0.2});
   threshold_check.plot_data = {points("smallest r_50", ratios, smallest)};
   c.checks.push_back(std::move(threshold_check));
 

@@ -154,12 +154,17 @@ void add_kernel(report::Case& c, report::Chart& density_chart, report::Chart& gr
     normalisation_error =
         std::max(normalisation_error, std::abs(analytic::kernel_volume_integral(w, h) - 1.0));
   c.checks.push_back(make_check(
-      {name + "_normalisation", "|int W dV - 1| by adaptive quadrature (GSL CQUAD), h = 1e-3, 1, "
-                                "4.2e5", "", normalisation_error, report::Comparison::at_most,
-       1e-10, 0,
-       "quadrature to relative accuracy 1e-11 of a polynomial or piecewise polynomial in r: "
-       "anything above 1e-10 is a wrong constant, not round-off",
-       "", clock.seconds(), 1.0}));
+      {.name = name + "_normalisation",
+       .metric = "|int W dV - 1| by adaptive quadrature (GSL CQUAD), h = 1e-3, 1, "
+                 "4.2e5",
+       .value = normalisation_error,
+       .comparison = report::Comparison::at_most,
+       .tolerance = 1e-10,
+       .reason =
+           "quadrature to relative accuracy 1e-11 of a polynomial or piecewise polynomial in r: "
+           "anything above 1e-10 is a wrong constant, not round-off",
+       .seconds = clock.seconds(),
+       .noise = 1.0}));
 
   // The gradient is the derivative of W: pointwise against a central difference, and in the
   // integral identities (1/3) int r.grad W dV = -1 and int |grad W| dV = 8 pi int r W dr.
@@ -178,37 +183,51 @@ void add_kernel(report::Case& c, report::Chart& density_chart, report::Chart& gr
                    analytic::kernel_gradient_norm_from_kernel(w, h) -
                1.0);
   c.checks.push_back(make_check(
-      {name + "_gradient", "max of: pointwise |dW/dr - central difference| (73 radii), "
-                           "|(1/3) int r.grad W dV + 1|, |int |grad W| dV / (8 pi int r W dr) - 1|",
-       "", std::max({pointwise, moment_error, norm_error}), report::Comparison::at_most, 1e-7, 0,
-       "the central difference of step 1e-6 h has truncation error ~1e-12 and round-off "
-       "~1e-16 / 1e-6 = 1e-10 relative; a wrong factor or sign in the gradient is O(1)",
-       "", clock.seconds(), 1.0}));
+      {.name = name + "_gradient",
+       .metric = "max of: pointwise |dW/dr - central difference| (73 radii), "
+                 "|(1/3) int r.grad W dV + 1|, |int |grad W| dV / (8 pi int r W dr) - 1|",
+       .value = std::max({pointwise, moment_error, norm_error}),
+       .comparison = report::Comparison::at_most,
+       .tolerance = 1e-7,
+       .reason = "the central difference of step 1e-6 h has truncation error ~1e-12 and round-off "
+                 "~1e-16 / 1e-6 = 1e-10 relative; a wrong factor or sign in the gradient is O(1)",
+       .seconds = clock.seconds(),
+       .noise = 1.0}));
 
   // Lattice sums at the simulation's 57 neighbours, against the second-order lattice bound.
   const LatticeSums sums = lattice_sums<Kernel>(simulation_neighbours);
   const LatticeSums bounds = lattice_bounds<Kernel>(simulation_neighbours);
   if (density_kernel)
-    c.checks.push_back(make_check(
-        {name + "_lattice_density",
-         "max |rho_SPH / rho - 1| on a uniform fcc lattice at 57 neighbours (hydro::compute_density)",
-         "", sums.density_error, report::Comparison::at_most, bounds.density_error, 0,
-         fmt::format("by Poisson's summation formula the lattice sum misses the integral by "
-                     "exactly sum_(G != 0) W^(G) over the reciprocal lattice; the bound is "
-                     "sum |W^(G)|, which falls as the kernel's transform does at G h ~ 2 pi "
-                     "h / spacing (a resolution-dependent bound): {:.3g} at 57",
-                     bounds.density_error),
-         "", clock.seconds(), 0.2}));
+    c.checks.push_back(
+        make_check({.name = name + "_lattice_density",
+                    .metric = "max |rho_SPH / rho - 1| on a uniform fcc lattice at 57 neighbours "
+                              "(hydro::compute_density)",
+                    .value = sums.density_error,
+                    .comparison = report::Comparison::at_most,
+                    .tolerance = bounds.density_error,
+                    .reason = fmt::format(
+                        "by Poisson's summation formula the lattice sum misses the integral by "
+                        "exactly sum_(G != 0) W^(G) over the reciprocal lattice; the bound is "
+                        "sum |W^(G)|, which falls as the kernel's transform does at G h ~ 2 pi "
+                        "h / spacing (a resolution-dependent bound): {:.3g} at 57",
+                        bounds.density_error),
+                    .seconds = clock.seconds(),
+                    .noise = 0.2}));
   c.checks.push_back(make_check(
-      {name + "_lattice_gradient",
-       "max |(1/3) tr sum_j V_j (x_j - x_i) grad_i W_ij - 1| on the lattice at 57 neighbours: the "
-       "normalisation of the SPH gradient of a linear field (1 in the continuum)",
-       "", sums.gradient_error, report::Comparison::at_most, bounds.gradient_error, 0,
-       fmt::format("the same Poisson bound for f = -r W'(r) / 3, whose integral is the "
-                   "normalisation 1: {:.3g} at 57 (a pressure force off by this fraction biases "
-                   "hydrostatic equilibria as much)",
-                   bounds.gradient_error),
-       "", clock.seconds(), 0.2}));
+      {.name = name + "_lattice_gradient",
+       .metric = "max |(1/3) tr sum_j V_j (x_j - x_i) grad_i W_ij - 1| on the lattice at 57 "
+                 "neighbours: the "
+                 "normalisation of the SPH gradient of a linear field (1 in the continuum)",
+       .value = sums.gradient_error,
+       .comparison = report::Comparison::at_most,
+       .tolerance = bounds.gradient_error,
+       .reason = fmt::format(
+           "the same Poisson bound for f = -r W'(r) / 3, whose integral is the "
+           "normalisation 1: {:.3g} at 57 (a pressure force off by this fraction biases "
+           "hydrostatic equilibria as much)",
+           bounds.gradient_error),
+       .seconds = clock.seconds(),
+       .noise = 0.2}));
 
   std::vector<double> density_errors, gradient_errors, density_bounds, gradient_bounds;
   for (const double neighbours : neighbour_scan) {

@@ -20,7 +20,7 @@ namespace {
 // fall as h ~ N^(-1/3), but the thesis's kernel pair stops improving near 0.022-0.025: spiky's
 // gradient of a linear field is 3.7 % short at 57 neighbours (kernel_consistency), so its
 // pressure is that much too weak at any N (speed_accuracy_polytrope charts the floor against the
-// cubic spline, which keeps converging and meets the goal of 0.02 at N = 1e4).
+// cubic spline, which keeps converging and meets the goal of 0.02 at N = 1e4).
 // n = 3: the kernel smooths the central peak (rho_c = 54 rho_mean, the core radius R / 6.9 only
 // ~1.5 smoothing lengths at N = 1000), a bias ~ (h / a)^2 ~ N^(-2/3): twice Phantom's bound at
 // N = 1000, falling at that rate.
@@ -141,14 +141,17 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
 
     const double seconds = clock.seconds();
     report::Check error_check = make_check(
-        {label + "_density_error",
-         fmt::format("rms (rho_SPH - rho_LE(m)) / rho_c after relaxation, n = {:g}, N = {} "
-                     "({:.1f} t_dyn, {} steps, E_kin/|E_pot| = {:.1e})",
-                     run.index, run.particles, star.dynamical_times, star.steps,
-                     star.kinetic_ratio),
-         "", density_error, report::Comparison::at_most,
-         density_error_tolerance(run.index, run.particles), 0, density_error_reason(run.index),
-         "", seconds, 0.1});
+        {.name = label + "_density_error",
+         .metric = fmt::format(
+             "rms (rho_SPH - rho_LE(m)) / rho_c after relaxation, n = {:g}, N = {} "
+             "({:.1f} t_dyn, {} steps, E_kin/|E_pot| = {:.1e})",
+             run.index, run.particles, star.dynamical_times, star.steps, star.kinetic_ratio),
+         .value = density_error,
+         .comparison = report::Comparison::at_most,
+         .tolerance = density_error_tolerance(run.index, run.particles),
+         .reason = density_error_reason(run.index),
+         .seconds = seconds,
+         .noise = 0.1});
     error_check.plot_data = {points("SPH", binned.radius, sph_rho)};
     c.checks.push_back(std::move(error_check));
     // A relaxed star's particles, placed on a stretched lattice, go on rearranging while it is
@@ -158,23 +161,32 @@ report::Case polytrope_case(Context& context, const PolytropeSettings& settings)
     // energy leak, an unstable equilibrium) grows with the time held, not with the spacing.
     const double drift_bound = 0.01 * std::cbrt(10000.0 / static_cast<double>(run.particles));
     c.checks.push_back(make_check(
-        {label + "_radius_drift",
-         fmt::format("|r_90 (last 2 t_dyn) / r_90 (first 2 t_dyn) - 1| over {:g} t_dyn, n = {:g}",
-                     end, run.index),
-         "", radius_drift, report::Comparison::at_most, drift_bound, 0,
-         "the held star's particles rearrange from the stretched lattice and move its shells by "
-         "a fraction of the particle spacing, ~ N^(-1/3): 1 % at N = 1e4 scaled as (1e4/N)^(1/3) "
-         "(measured: n = 1 0.6 % and n = 1.5 0.12 % at 1e4, n = 1.5 1.0-1.1 % at 3000); a leak or "
-         "an instability grows with the time held instead",
-         "", 0, 0.5}));
+        {.name = label + "_radius_drift",
+         .metric = fmt::format(
+             "|r_90 (last 2 t_dyn) / r_90 (first 2 t_dyn) - 1| over {:g} t_dyn, n = {:g}", end,
+             run.index),
+         .value = radius_drift,
+         .comparison = report::Comparison::at_most,
+         .tolerance = drift_bound,
+         .reason = "the held star's particles rearrange from the stretched lattice and move its "
+                   "shells by "
+                   "a fraction of the particle spacing, ~ N^(-1/3): 1 % at N = 1e4 scaled as "
+                   "(1e4/N)^(1/3) "
+                   "(measured: n = 1 0.6 % and n = 1.5 0.12 % at 1e4, n = 1.5 1.0-1.1 % at 3000); "
+                   "a leak or "
+                   "an instability grows with the time held instead",
+         .noise = 0.5}));
     c.checks.push_back(make_check(
-        {label + "_central_density_drift",
-         fmt::format("|rho_c (last 2 t_dyn) / rho_c (first 2 t_dyn) - 1| over {:g} t_dyn, n = {:g}",
-                     end, run.index),
-         "", centre_drift, report::Comparison::at_most, 0.03, 0,
-         "rho_c ~ r^-3 triples a 1 % movement of the shells, and 2 % of the mass (>= 8 "
-         "particles) in the mean adds about 1 % of noise",
-         "", 0, 0.5}));
+        {.name = label + "_central_density_drift",
+         .metric = fmt::format(
+             "|rho_c (last 2 t_dyn) / rho_c (first 2 t_dyn) - 1| over {:g} t_dyn, n = {:g}", end,
+             run.index),
+         .value = centre_drift,
+         .comparison = report::Comparison::at_most,
+         .tolerance = 0.03,
+         .reason = "rho_c ~ r^-3 triples a 1 % movement of the shells, and 2 % of the mass (>= 8 "
+                   "particles) in the mean adds about 1 % of noise",
+         .noise = 0.5}));
     context.record(conservation_record(
         c.name, fmt::format("{}_N{}", label, run.particles),
         fmt::format("n = {:g} star, N = {}, held {:g} t_dyn", run.index, run.particles, end),

@@ -155,18 +155,21 @@ report::Case roche_case(Context& context, const RocheSettings& settings) {
     const bool expect_disrupted = distance < 1;
     fates.series.push_back(line(fmt::format("d = {:g} d_Roche", distance), o.t, o.bound));
     report::Check check = make_check(
-        {fmt::format("d{:g}_{}", distance, expect_disrupted ? "disrupted" : "survives"),
-         fmt::format("self-bound mass fraction after {:g} orbits at d = {:g} d_Roche",
-                     settings.orbits, distance),
-         "", o.bound_fraction,
-         expect_disrupted ? report::Comparison::at_most : report::Comparison::at_least,
-         settings.bound_threshold, 0,
-         expect_disrupted
-             ? "inside the limit tides exceed self-gravity: most of the mass must be unbound"
-             : "outside the limit the moon survives: most of the mass must stay bound",
-         fmt::format("{} ({:.0f} % bound).", o.disrupted ? "disrupted" : "survived",
-                     100 * o.bound_fraction),
-         o.seconds, 0.2});
+        {.name = fmt::format("d{:g}_{}", distance, expect_disrupted ? "disrupted" : "survives"),
+         .metric = fmt::format("self-bound mass fraction after {:g} orbits at d = {:g} d_Roche",
+                               settings.orbits, distance),
+         .value = o.bound_fraction,
+         .comparison =
+             expect_disrupted ? report::Comparison::at_most : report::Comparison::at_least,
+         .tolerance = settings.bound_threshold,
+         .reason =
+             expect_disrupted
+                 ? "inside the limit tides exceed self-gravity: most of the mass must be unbound"
+                 : "outside the limit the moon survives: most of the mass must stay bound",
+         .verdict = fmt::format("{} ({:.0f} % bound).", o.disrupted ? "disrupted" : "survived",
+                                100 * o.bound_fraction),
+         .seconds = o.seconds,
+         .noise = 0.2});
     check.plot_data = {line("bound", o.t, o.bound)};
     c.checks.push_back(std::move(check));
     if (o.disrupted) inside = std::max(inside, distance);
@@ -185,21 +188,28 @@ report::Case roche_case(Context& context, const RocheSettings& settings) {
     const double expected = 0.5 * (lobe + 1.0);
     const double tolerance = 0.5 * (1.0 - lobe) + half_width;
     c.checks.push_back(make_check(
-        {"critical_distance",
-         fmt::format("critical distance / d_Roche(fluid) by {} bisection steps (middle of the "
-                     "final bracket [{:.4g}, {:.4g}])",
-                     settings.bisection_steps, b.inside, b.outside),
-         "", critical, report::Comparison::within, tolerance, expected,
-         fmt::format("between the Roche-lobe-filling distance of a condensed moon (Eggleton "
-                     "1983: {:.3f} d_Roche) and the homogeneous fluid limit (1), widened by the "
-                     "bracket's half-width {:.3g}",
-                     lobe, half_width),
-         fmt::format("The moon breaks up inside {:.3g} d_Roche = {:.3f} R_m (M_p/M_m)^(1/3): "
-                     "{:+.1f} % from the fluid limit 2.44 (the issue's goal is 5 %), {:+.1f} % "
-                     "from the Roche-lobe-filling distance {:.3f}.",
-                     critical, critical * 2.44, 100 * (critical - 1), 100 * (critical / lobe - 1),
-                     lobe * 2.44),
-         b.seconds, 0.1}));
+        {.name = "critical_distance",
+         .metric =
+             fmt::format("critical distance / d_Roche(fluid) by {} bisection steps (middle of the "
+                         "final bracket [{:.4g}, {:.4g}])",
+                         settings.bisection_steps, b.inside, b.outside),
+         .value = critical,
+         .comparison = report::Comparison::within,
+         .tolerance = tolerance,
+         .expected = expected,
+         .reason = fmt::format(
+             "between the Roche-lobe-filling distance of a condensed moon (Eggleton "
+             "1983: {:.3f} d_Roche) and the homogeneous fluid limit (1), widened by the "
+             "bracket's half-width {:.3g}",
+             lobe, half_width),
+         .verdict =
+             fmt::format("The moon breaks up inside {:.3g} d_Roche = {:.3f} R_m (M_p/M_m)^(1/3): "
+                         "{:+.1f} % from the fluid limit 2.44 (the goal is 5 %), {:+.1f} % "
+                         "from the Roche-lobe-filling distance {:.3f}.",
+                         critical, critical * 2.44, 100 * (critical - 1),
+                         100 * (critical / lobe - 1), lobe * 2.44),
+         .seconds = b.seconds,
+         .noise = 0.1}));
   } else {
     c.checks.push_back(report::not_run(
         "critical_distance", "critical distance / d_Roche(fluid) by bisection",

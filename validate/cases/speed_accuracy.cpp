@@ -1,9 +1,10 @@
-// Speed against accuracy (issue 6, item 4): for the polytrope, Jeans (cold collapse) and Roche
+// Speed against accuracy: for the polytrope, Jeans (cold collapse) and Roche
 // cases, the accuracy metric against wall time over particle number, with the fitted
 // convergence order; and against the method knobs: kernel, Courant number, gravity accuracy,
 // global against block time steps.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/gravity/gravity.hpp"
@@ -62,19 +63,27 @@ report::Case speed_accuracy_polytrope(Context& context) {
     by_n.series.push_back(points(fmt::format("{} (slope {:.2f})", label, order), n, errors));
     const bool spline = kernels.density == kernels::KernelName::cubic_spline;
     if (spline)
-      c.checks.push_back(make_check(
-          {"cubic_spline_N10000", "rms density error at N = 10^4, cubic spline", "",
-           errors.back(), report::Comparison::at_most, 0.02, 0,
-           "the issue's goal for n = 1 at N = 10^4", "", seconds.back(), 0.1}));
+      c.checks.push_back(make_check({.name = "cubic_spline_N10000",
+                                     .metric = "rms density error at N = 10^4, cubic spline",
+                                     .value = errors.back(),
+                                     .comparison = report::Comparison::at_most,
+                                     .tolerance = 0.02,
+                                     .reason = "the accuracy wanted of n = 1 at N = 10^4: half of Phantom's 0.04 at N = 1000",
+                                     .seconds = seconds.back(),
+                                     .noise = 0.1}));
     c.checks.push_back(make_check(
-        {spline ? "cubic_spline_order" : "thesis_pair_order",
-         fmt::format("d log(error) / d log N, {}", label), "", order,
-         report::Comparison::at_most, spline ? -0.2 : 0.1, 0,
-         spline ? "smoothing errors fall as h^2 ~ N^(-2/3) at best; relaxation noise leaves "
-                  "less, but a converging method must fall at least as N^(-0.2)"
-                : "the thesis's pair stops converging (spiky's 3.7 % gradient deficit, "
-                  "kernel_consistency): it must at least not get worse with N",
-         fmt::format("Fitted order {:.2f} in N for {}.", order, label), 0, 0.3}));
+        {.name = spline ? "cubic_spline_order" : "thesis_pair_order",
+         .metric = fmt::format("d log(error) / d log N, {}", label),
+         .value = order,
+         .comparison = report::Comparison::at_most,
+         .tolerance = spline ? -0.2 : 0.1,
+         .reason = spline
+                       ? "smoothing errors fall as h^2 ~ N^(-2/3) at best; relaxation noise leaves "
+                         "less, but a converging method must fall at least as N^(-0.2)"
+                       : "the thesis's pair stops converging (spiky's 3.7 % gradient deficit, "
+                         "kernel_consistency): it must at least not get worse with N",
+         .verdict = fmt::format("Fitted order {:.2f} in N for {}.", order, label),
+         .noise = 0.3}));
   }
   c.charts = {by_time, by_n};
   return c;
@@ -121,17 +130,24 @@ report::Case speed_accuracy_jeans(Context& context) {
     worst = std::max(worst, std::abs(r.collapse_time - 1));
   }
   const double order = log_log_slope(n, curve_errors);
+  c.checks.push_back(
+      make_check({.name = "collapse_time_all_methods",
+                  .metric = "largest |t_c / t_ff - 1| over the gravity methods, N = 4000",
+                  .value = worst,
+                  .comparison = report::Comparison::at_most,
+                  .tolerance = 0.05,
+                  .reason = "a collapse time within 5 %: a force error of 1e-2 (Barnes-Hut at "
+                            "theta 1) changes the collapse time by about half of it",
+                  .noise = 0.3}));
   c.checks.push_back(make_check(
-      {"collapse_time_all_methods", "largest |t_c / t_ff - 1| over the gravity methods, N = 4000",
-       "", worst, report::Comparison::at_most, 0.05, 0,
-       "the issue's 5 %: a force error of 1e-2 (Barnes-Hut at theta 1) changes the collapse time "
-       "by about half of it",
-       "", 0, 0.3}));
-  c.checks.push_back(make_check(
-      {"curve_order", "d log(radius-curve error) / d log N, direct summation", "", order,
-       report::Comparison::at_most, 0.1, 0,
-       "discreteness of the sphere's edge shrinks with N; the curve error must not grow",
-       fmt::format("Fitted order {:.2f} in N.", order), 0, 0.5}));
+      {.name = "curve_order",
+       .metric = "d log(radius-curve error) / d log N, direct summation",
+       .value = order,
+       .comparison = report::Comparison::at_most,
+       .tolerance = 0.1,
+       .reason = "discreteness of the sphere's edge shrinks with N; the curve error must not grow",
+       .verdict = fmt::format("Fitted order {:.2f} in N.", order),
+       .noise = 0.5}));
   c.charts = {by_time, {"Cold collapse: radius-curve error against N", "N",
                         "rms |R_90/R_90(0) - analytic|", true, true,
                         {points(fmt::format("direct (slope {:.2f})", order), n, curve_errors)},
@@ -160,12 +176,15 @@ report::Case speed_accuracy_roche(Context& context) {
   std::vector<double> change;
   for (const double d : critical) change.push_back(std::max(std::abs(d - critical.back()), 1e-3));
   c.checks.push_back(make_check(
-      {"critical_distance_spread", "largest |d_crit(N) - d_crit(2000)| / d_Roche over N >= 500",
-       "", *std::max_element(change.begin() + 1, change.end() - 1), report::Comparison::at_most,
-       0.075, 0,
-       "three bisection steps in [0.8, 1] resolve 0.025; the critical distance should not move "
-       "by more than three brackets once the moon has 500 particles",
-       "", 0, 0.5}));
+      {.name = "critical_distance_spread",
+       .metric = "largest |d_crit(N) - d_crit(2000)| / d_Roche over N >= 500",
+       .value = *std::max_element(change.begin() + 1, change.end() - 1),
+       .comparison = report::Comparison::at_most,
+       .tolerance = 0.075,
+       .reason =
+           "three bisection steps in [0.8, 1] resolve 0.025; the critical distance should not move "
+           "by more than three brackets once the moon has 500 particles",
+       .noise = 0.5}));
   c.charts = {{"Roche critical distance against cost", "wall time (s)", "d_crit / d_Roche",
                true, false, {points("N = 250, 500, 1000, 2000", seconds, critical)},
                "Each point a bisection at one N; the critical distance settles as the moon's "
@@ -235,13 +254,17 @@ report::Case speed_accuracy_gravity(Context& /*context*/) {
     chart.series.push_back(points(fmm ? "fmm (theta 0.25 - 0.7)" : "barnes-hut (theta 0.3 - 1)",
                                   seconds, errors));
   }
-  c.checks.push_back(make_check(
-      {"fmm_default_error",
-       fmt::format("rms relative force error, fmm at its default theta {}", gravity::FmmSettings{}.theta), "",
-       fmm_default_error, report::Comparison::at_most, 3e-3, 0,
-       "sim/gravity/README.md measures 1.3e-3 at 10^6 particles; the error grows slowly towards "
-       "small N, where cells hold fewer particles",
-       "", 0, 0.3}));
+  c.checks.push_back(
+      make_check({.name = "fmm_default_error",
+                  .metric = fmt::format("rms relative force error, fmm at its default theta {}",
+                                        gravity::FmmSettings{}.theta),
+                  .value = fmm_default_error,
+                  .comparison = report::Comparison::at_most,
+                  .tolerance = 3e-3,
+                  .reason = "sim/gravity/README.md measures 1.3e-3 at 10^6 particles; the error "
+                            "grows slowly towards "
+                            "small N, where cells hold fewer particles",
+                  .noise = 0.3}));
   c.charts = {chart};
   return c;
 }
@@ -279,30 +302,43 @@ report::Case speed_accuracy_time_steps(Context& context) {
     }
     return m;
   };
+  const std::vector<double> leapfrog_courants{0.05, 0.1, 0.2, 0.4};
   const Measured beeman = measure(BeemanIntegrator{}, {0.05, 0.1, 0.15, 0.2, 0.3, 0.4});
-  const Measured leapfrog = measure(LeapfrogIntegrator{false}, {0.05, 0.1, 0.2, 0.4});
-  const Measured block = measure(LeapfrogIntegrator{true}, {0.05, 0.1, 0.2, 0.4});
+  const Measured leapfrog = measure(LeapfrogIntegrator{false}, leapfrog_courants);
+  const Measured block = measure(LeapfrogIntegrator{true}, leapfrog_courants);
   const double order = log_log_slope(beeman.courants, beeman.energy);
   const double block_order = log_log_slope(block.courants, block.energy);
   c.checks.push_back(make_check(
-      {"energy_order", "d log(energy error) / d log C_0, Beeman, global steps", "", order,
-       report::Comparison::at_least, 1.5, 0,
-       "Beeman's scheme is second order (thesis eq. 60): the error must fall at least as "
-       "C_0^1.5 (at second order with a margin for the variable step)",
-       fmt::format("Energy error ~ C_0^{:.2f}.", order), 0, 0.3}));
+      {.name = "energy_order",
+       .metric = "d log(energy error) / d log C_0, Beeman, global steps",
+       .value = order,
+       .comparison = report::Comparison::at_least,
+       .tolerance = 1.5,
+       .reason = "Beeman's scheme is second order (thesis eq. 60): the error must fall at least as "
+                 "C_0^1.5 (at second order with a margin for the variable step)",
+       .verdict = fmt::format("Energy error ~ C_0^{:.2f}.", order),
+       .noise = 0.3}));
   // Side by side at C_0 = 0.2: what the blocks cost and save against global leapfrog.
-  const std::size_t at = 2;
+  const double compared_courant = 0.2;
+  const auto at = static_cast<std::size_t>(
+      std::find(leapfrog_courants.begin(), leapfrog_courants.end(), compared_courant) -
+      leapfrog_courants.begin());
   c.checks.push_back(make_check(
-      {"block_steps_energy_order", "d log(energy error) / d log C_0, leapfrog with block steps", "",
-       block_order, report::Comparison::at_least, 1.5, 0,
-       "kick-drift-kick leapfrog is second order, and a block scheme that synchronises its "
-       "kicks keeps that order (each bin is a leapfrog of its own step); a particle kicked with "
-       "a stale partner or a missed wake-up shows as first order",
-       fmt::format("Energy error ~ C_0^{:.2f}; at C_0 = 0.2 the blocks take {:.2f} of global "
-                   "leapfrog's wall time at {:.2g} of its energy error.",
-                   block_order, block.seconds[at] / leapfrog.seconds[at],
-                   block.energy[at] / leapfrog.energy[at]),
-       0, 0.3}));
+      {.name = "block_steps_energy_order",
+       .metric = "d log(energy error) / d log C_0, leapfrog with block steps",
+       .value = block_order,
+       .comparison = report::Comparison::at_least,
+       .tolerance = 1.5,
+       .reason =
+           "kick-drift-kick leapfrog is second order, and a block scheme that synchronises its "
+           "kicks keeps that order (each bin is a leapfrog of its own step); a particle kicked "
+           "with a stale partner or a missed wake-up shows as first order",
+       .verdict =
+           fmt::format("Energy error ~ C_0^{:.2f}; at C_0 = {:g} the blocks take {:.2f} of global "
+                       "leapfrog's wall time at {:.2g} of its energy error.",
+                       block_order, compared_courant, block.seconds[at] / leapfrog.seconds[at],
+                       block.energy[at] / leapfrog.energy[at]),
+       .noise = 0.3}));
   report::Chart chart =
       cost_chart("Time steps: accuracy against cost (cold collapse, N = 2000)", "error",
                  "Each point one Courant number (0.05 left ... 0.4 right): "
