@@ -1,3 +1,8 @@
+# What the render thread is given of a simulation, as a library of its own so that tests can
+# check it without running the program.
+add_library(sphlab_frame_views STATIC frame_view.cpp)
+target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render)
+
 # The sphlab program: the command line on top of the sim, render and validate libraries.
 add_executable(sphlab
   main.cpp
@@ -6,10 +11,10 @@ add_executable(sphlab
   bench_gravity.cpp
   bench_timesteps.cpp
   progress_display.cpp
-  frame_view.cpp
   validate_command.cpp
 )
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render sphlab_validation CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sphlab PRIVATE sphlab_frame_views)
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -29,6 +29,24 @@ double percentile(std::vector<double> values, double fraction) {
   return values[k];
 }
 
+render::ColourMap to_render(RenderSpec::ColourMap map) {
+  switch (map) {
+    case RenderSpec::ColourMap::viridis:
+      return render::ColourMap::viridis;
+    case RenderSpec::ColourMap::inferno:
+      return render::ColourMap::inferno;
+    case RenderSpec::ColourMap::hot:
+      break;
+  }
+  return render::ColourMap::hot;
+}
+
+std::optional<render::FramePreset> to_render(RenderSpec::Preset preset) {
+  if (preset == RenderSpec::Preset::none) return std::nullopt;
+  return preset == RenderSpec::Preset::hd1080 ? render::FramePreset::hd1080
+                                              : render::FramePreset::hd720;
+}
+
 }  // namespace
 
 render::Camera to_render_camera(const CameraSpec& camera) {
@@ -37,8 +55,8 @@ render::Camera to_render_camera(const CameraSpec& camera) {
 
 FrameViews::FrameViews(const Scene& scene) : scene_(scene), base_camera_(to_render_camera(scene.camera)) {
   const CameraSpec& c = scene.camera;
-  if (c.mode == "orbit") path_.orbit_period = c.orbit_period;
-  if (c.mode == "follow") {
+  if (c.mode == CameraSpec::Mode::orbit) path_.orbit_period = c.orbit_period;
+  if (c.mode == CameraSpec::Mode::follow) {
     follow_.emplace(c.follow_smoothing);
     follow_body_ = body_index(scene, c.follow);
   }
@@ -46,10 +64,17 @@ FrameViews::FrameViews(const Scene& scene) : scene_(scene), base_camera_(to_rend
     path_.distance_keys.push_back({c.zoom_times[k], c.zoom_distances[k]});
 }
 
+// In SI units, as the scene's colour_min and colour_max are given and the colour bar is labelled.
 double FrameViews::colour_value(const Particles& gas, std::size_t i) const {
-  const std::string& by = scene_.render.colour_by;
-  if (by == "internal_energy") return gas.internal_energy[i];
-  if (by == "speed") return gas.velocity[i].norm() / 1e3;  // km/s
+  switch (scene_.render.colour_by) {
+    case RenderSpec::ColourBy::internal_energy:
+      return gas.internal_energy[i];
+    case RenderSpec::ColourBy::speed:
+      return gas.velocity[i].norm();
+    case RenderSpec::ColourBy::density:
+    case RenderSpec::ColourBy::body:  // drawn in the body's colour; the scalar goes unused
+      break;
+  }
   return gas.density[i];
 }
 
@@ -58,18 +83,17 @@ render::RenderSettings FrameViews::settings(const Simulation& first) const {
   render::RenderSettings s;
   s.width = scene_.width;
   s.height = scene_.height;
-  if (!spec.preset.empty()) {
-    const render::FrameSize size = render::frame_size_preset(spec.preset);
+  if (const auto preset = to_render(spec.preset)) {
+    const render::FrameSize size = render::frame_size(*preset);
     s.width = size.width;
     s.height = size.height;
   }
-  s.mode = spec.mode == "column_density" ? render::ColourMode::column_density : render::ColourMode::sprites;
-  s.colour_by = spec.colour_by == "body" ? render::ColourBy::body : render::ColourBy::scalar;
-  const render::ColourMap map = spec.colour_map == "viridis" ? render::ColourMap::viridis
-                                : spec.colour_map == "inferno" ? render::ColourMap::inferno
-                                                               : render::ColourMap::hot;
-  s.colour.map = map;
-  s.column.map = map;
+  s.mode = spec.mode == RenderSpec::Mode::column_density ? render::ColourMode::column_density
+                                                         : render::ColourMode::sprites;
+  s.colour_by = spec.colour_by == RenderSpec::ColourBy::body ? render::ColourBy::body
+                                                             : render::ColourBy::scalar;
+  s.colour.map = to_render(spec.colour_map);
+  s.column.map = s.colour.map;
   s.sprite_scale = spec.sprite_scale;
   s.exposure = spec.exposure;
   s.trail_frames = spec.trail_frames;
@@ -79,16 +103,22 @@ render::RenderSettings FrameViews::settings(const Simulation& first) const {
   std::vector<double> values(gas.size());
   for (std::size_t i = 0; i < gas.size(); ++i) values[i] = colour_value(gas, i);
   const double top = values.empty() ? 1.0 : *std::max_element(values.begin(), values.end());
-  if (spec.colour_by == "density") {
-    s.colour.min = top / 1000;  // three decades below the densest particle at the start
-    s.colour.max = 1.1 * top;
-  } else if (spec.colour_by == "internal_energy") {
-    s.colour.min = std::max(percentile(values, 0.01), top * 1e-6) / 3;
-    s.colour.max = top * 30;  // heating raises it
-  } else {
-    s.colour.logarithmic = false;
-    s.colour.min = 0;
-    s.colour.max = std::max(2 * top, 1e-3);
+  switch (spec.colour_by) {
+    case RenderSpec::ColourBy::density:
+      s.colour.min = top / 1000;  // three decades below the densest particle at the start
+      s.colour.max = 1.1 * top;
+      break;
+    case RenderSpec::ColourBy::internal_energy:
+      s.colour.min = std::max(percentile(values, 0.01), top * 1e-6) / 3;
+      s.colour.max = top * 30;  // heating raises it
+      break;
+    case RenderSpec::ColourBy::speed:
+      s.colour.logarithmic = false;
+      s.colour.min = 0;
+      s.colour.max = std::max(2 * top, 1.0);  // m/s; gas starting at rest still gets a scale
+      break;
+    case RenderSpec::ColourBy::body:  // each body in its own colour: no scale is used
+      break;
   }
   if (spec.colour_min) s.colour.min = *spec.colour_min;
   if (spec.colour_max) s.colour.max = *spec.colour_max;
@@ -107,15 +137,23 @@ render::RenderSettings FrameViews::settings(const Simulation& first) const {
   if (s.mode == render::ColourMode::column_density) {
     o.colour_quantity = "column density";
     o.colour_units = "kg/m²";
-  } else if (spec.colour_by == "internal_energy") {
-    o.colour_quantity = "specific internal energy";
-    o.colour_units = "J/kg";
-  } else if (spec.colour_by == "speed") {
-    o.colour_quantity = "speed";
-    o.colour_units = "km/s";
   } else {
-    o.colour_quantity = "density";
-    o.colour_units = "kg/m³";
+    switch (spec.colour_by) {
+      case RenderSpec::ColourBy::density:
+        o.colour_quantity = "density";
+        o.colour_units = "kg/m³";
+        break;
+      case RenderSpec::ColourBy::internal_energy:
+        o.colour_quantity = "specific internal energy";
+        o.colour_units = "J/kg";
+        break;
+      case RenderSpec::ColourBy::speed:
+        o.colour_quantity = "speed";
+        o.colour_units = "m/s";
+        break;
+      case RenderSpec::ColourBy::body:  // no colour bar: each body has its own colour
+        break;
+    }
   }
   return s;
 }

@@ -98,8 +98,9 @@ eos::EquationOfState read_eos(TableReader eos_table, const std::vector<BodySpec>
 BodySpec read_body(TableReader body, const std::string& name, const Units& u) {
   BodySpec b;
   b.name = name;
-  const std::string kind = body.choice("kind", "gas", {"gas", "point_mass"});
-  b.kind = kind == "gas" ? BodySpec::Kind::gas : BodySpec::Kind::point_mass;
+  using Kind = BodySpec::Kind;
+  b.kind = body.choice<Kind>("kind", Kind::gas,
+                             {{"gas", Kind::gas}, {"point_mass", Kind::point_mass}});
   b.mass = body.required_number("mass", Range::positive()) * u.mass;
   b.radius = body.required_number("radius", Range::positive()) * u.length;
   b.position = body.vector3("position", Vec3::Zero()) * u.length;
@@ -172,8 +173,248 @@ void add_circular_orbits(std::vector<BodySpec>& bodies, TableReader& bodies_tabl
   }
 }
 
+bool has_body(const std::vector<BodySpec>& bodies, const std::string& name) {
+  return std::any_of(bodies.begin(), bodies.end(),
+                     [&](const BodySpec& b) { return b.name == name; });
+}
+
+void read_time(TableReader time, Scene& s) {
+  const Units& u = s.units;
+  s.start_time = time.number("start", 0, Range::non_negative()) * u.time;
+  s.end_time = time.required_number("end", {s.start_time / u.time, INFINITY, true, false}) * u.time;
+  time.finish();
+}
+
+void read_output(TableReader output, Scene& s) {
+  const Units& u = s.units;
+  s.output_interval = output.required_number(
+      "interval", {0, (s.end_time - s.start_time) / u.time, true, false}) * u.time;
+  s.fps = static_cast<int>(output.integer("fps", 30, 1, 240));
+  s.render.write_frames = output.boolean("frames", false);
+  output.finish();
+}
+
+// Left unfinished: the particle count is shared among the bodies, which come later, and a
+// problem with the sharing is reported against this table.
+void read_resolution(TableReader& resolution, Scene& s) {
+  s.particles = static_cast<std::size_t>(resolution.integer("particles", 1000, 1, 100'000'000));
+  s.width = static_cast<int>(resolution.integer("width", 1280, 2, 8192));
+  s.height = static_cast<int>(resolution.integer("height", 720, 2, 8192));
+  if (s.width % 2) resolution.fail("width", fmt::format("expected an even number (H.264 4:2:0), got {}", s.width));
+  if (s.height % 2) resolution.fail("height", fmt::format("expected an even number (H.264 4:2:0), got {}", s.height));
+}
+
+std::vector<BodySpec> read_bodies(TableReader& bodies_table, const Units& u) {
+  std::vector<BodySpec> bodies;
+  for (const auto& name : bodies_table.table_names())
+    bodies.push_back(read_body(bodies_table.table(name), name, u));
+  bodies_table.finish();
+  if (std::none_of(bodies.begin(), bodies.end(),
+                   [](const BodySpec& b) { return b.kind == BodySpec::Kind::gas; }))
+    bodies_table.fail("", "expected at least one [bodies.NAME] table with kind = \"gas\"");
+  return bodies;
+}
+
+void read_sph(TableReader sph, const Units& u, HydroConfig& hydro) {
+  hydro.enabled = sph.boolean("enabled", true);
+  hydro.smoothing.target_neighbours = sph.number("neighbours", 57, {2, 1000});
+  hydro.smoothing.h_min = sph.number("h_min", 0, Range::positive()) * u.length;
+  hydro.smoothing.h_max = sph.number("h_max", 0, Range::positive()) * u.length;
+  if (hydro.smoothing.h_max > 0 && hydro.smoothing.h_min > hydro.smoothing.h_max)
+    sph.fail("h_min", "expected h_min <= h_max");
+  sph.finish();
+}
+
+void read_viscosity(TableReader viscosity, HydroConfig& hydro) {
+  hydro.viscosity_enabled = viscosity.boolean("enabled", true);
+  hydro.viscosity.alpha = viscosity.number("alpha", 1.0, Range::non_negative());
+  hydro.viscosity.beta = viscosity.number("beta", 2.0, Range::non_negative());
+  hydro.viscosity.eta2 = viscosity.number("eta2", 0.01, Range::positive());
+  viscosity.finish();
+}
+
+void read_gravity(TableReader gravity, Scene& s) {
+  GravityConfig& g = s.physics.gravity;
+  g.enabled = gravity.boolean("enabled", true);
+  const std::string method = gravity.choice("method", "fmm", {"direct", "barnes-hut", "fmm"});
+  // theta and quadrupole are read for every method so that --set physics.gravity.method=...
+  // sweeps work on any scene; methods ignore what they do not use.
+  const Range theta_range{0, 2, true, false};
+  if (method == "direct") {
+    gravity.number("theta", 0, theta_range);
+    gravity.boolean("quadrupole", true);
+    g.method = gravity::DirectSettings{};
+  } else if (method == "barnes-hut") {
+    gravity::BarnesHutSettings bh;
+    bh.theta = gravity.number("theta", bh.theta, theta_range);
+    bh.quadrupole = gravity.boolean("quadrupole", bh.quadrupole);
+    g.method = bh;
+  } else {
+    gravity::FmmSettings fmm;
+    fmm.theta = gravity.number("theta", fmm.theta, theta_range);
+    gravity.boolean("quadrupole", true);
+    g.method = fmm;
+  }
+  s.softening_factor = gravity.number("softening", 1.0, Range::positive());
+  gravity.finish();
+}
+
+void read_physics(TableReader physics, Scene& s) {
+  PhysicsConfig& p = s.physics;
+  read_sph(physics.table("sph"), s.units, p.hydro);
+  read_viscosity(physics.table("viscosity"), p.hydro);
+  read_gravity(physics.table("gravity"), s);
+  p.eos = read_eos(physics.table("eos"), s.bodies, p.gravity.G);
+  physics.finish();
+}
+
+void read_integrator(TableReader integrator, Scene& s) {
+  PhysicsConfig& p = s.physics;
+  const std::string type = integrator.choice("type", "beeman", {"beeman", "leapfrog"});
+  const bool block = integrator.boolean("block", false);
+  if (type == "leapfrog") {
+    p.integrator = LeapfrogIntegrator{block};
+  } else {
+    // Beeman's weights need a(t - dt) of the same particle at the previous step of the same
+    // length; on a block time-line particles step at different times, so it runs global only.
+    if (block) integrator.fail("block", "block time steps need type = \"leapfrog\" (Beeman runs global steps only)");
+    p.integrator = BeemanIntegrator{};
+  }
+  p.timestep.courant = integrator.number("courant", 0.3, {0, 1, true, false});
+  p.timestep.max_dt = integrator.number("max_dt", 0, Range::positive()) * s.units.time;
+  p.timestep.velocity_limiter = integrator.boolean("velocity_limiter", true);
+  p.timestep.timestep_limiter = integrator.boolean("timestep_limiter", true);
+  s.max_energy_error = integrator.number("max_energy_error", 0.1, Range::positive());
+  integrator.finish();
+}
+
+void read_sinks(TableReader sinks, Scene& s) {
+  PhysicsConfig& p = s.physics;
+  p.sinks.enabled = sinks.boolean("enabled", false);
+  if (p.sinks.enabled && !(p.gravity.enabled && p.hydro.enabled))
+    sinks.fail("enabled", "sinks need physics.gravity.enabled and physics.sph.enabled");
+  const auto sink_number = [&](std::string_view key) {
+    return p.sinks.enabled ? sinks.required_number(key, Range::positive())
+                           : sinks.number(key, 0, Range::positive());
+  };
+  p.sinks.density_threshold = sink_number("density_threshold");  // kg/m^3, SI like the EOS's
+  p.sinks.accretion_radius = sink_number("accretion_radius") * s.units.length;
+  p.sinks.angular_momentum_check = sinks.boolean("angular_momentum_check", true);
+  p.sinks.softening = sinks.number("softening", 0, Range::non_negative()) * s.units.length;
+  sinks.finish();
+}
+
+CollisionSpec read_collision(TableReader collision, const Scene& s) {
+  CollisionSpec c;
+  c.target = collision.text("target", "");
+  c.impactor = collision.text("impactor", "");
+  auto body_named = [&](const std::string& name, std::string_view key) -> const BodySpec& {
+    const auto found = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
+      return b.name == name && b.kind == BodySpec::Kind::gas;
+    });
+    if (found == s.bodies.end())
+      collision.fail(key, fmt::format("expected the name of a gas body, got \"{}\"", name));
+    return *found;
+  };
+  const BodySpec& target = body_named(c.target, "target");
+  const BodySpec& impactor = body_named(c.impactor, "impactor");
+  if (c.target == c.impactor) collision.fail("impactor", "expected a body other than the target");
+  c.speed = collision.required_number("speed", Range::positive()) * s.units.velocity;
+  c.angle = collision.number("angle", 45, {0, 90, false, true}) * constants::pi / 180;
+  c.start_separation = collision.number("start_separation", 3, {1, 1000, true, false}) *
+                       (target.radius + impactor.radius);
+  collision.finish();
+  return c;
+}
+
+CameraSpec read_camera(TableReader camera, const Scene& s) {
+  const Units& u = s.units;
+  CameraSpec c;
+  c.target = camera.vector3("target", Vec3::Zero()) * u.length;
+  c.up = camera.vector3("up", Vec3::UnitY());
+  c.fov_deg = camera.number("fov", 40, {0, 180, true, true});
+  if (camera.has("position")) {
+    c.position = camera.vector3("position", Vec3::Zero()) * u.length;
+  } else {
+    // Far enough along +z to see every body whole.
+    double extent = 0;
+    for (const auto& b : s.bodies)
+      extent = std::max(extent, (b.position - c.target).norm() + 2 * b.radius);
+    const double half_fov = 0.5 * c.fov_deg * constants::pi / 180;
+    c.position = c.target + Vec3(0, 0, 1.2 * extent / std::tan(half_fov));
+  }
+  if ((c.position - c.target).norm() <= 0) camera.fail("position", "equals the target");
+  if (c.up.norm() <= 0 || c.up.cross(c.position - c.target).norm() <= 0)
+    camera.fail("up", "expected a direction not along the line of sight");
+  using Mode = CameraSpec::Mode;
+  c.mode = camera.choice<Mode>(
+      "mode", Mode::fixed,
+      {{"fixed", Mode::fixed}, {"orbit", Mode::orbit}, {"follow", Mode::follow}});
+  c.orbit_period = camera.number("orbit_period", 0, Range::positive()) * u.time;
+  if (c.mode == Mode::orbit && c.orbit_period <= 0)
+    camera.fail("orbit_period", "missing; expected a number > 0 for mode = \"orbit\"");
+  c.follow = camera.text("follow", "");
+  if (c.mode == Mode::follow && !has_body(s.bodies, c.follow))
+    camera.fail("follow", fmt::format("expected the name of a body, got \"{}\"", c.follow));
+  c.follow_smoothing = camera.number("follow_smoothing", 0, Range::non_negative()) * u.time;
+  c.zoom_times = camera.numbers("zoom_times", Range::non_negative());
+  c.zoom_distances = camera.numbers("zoom_distances", Range::positive());
+  if (c.zoom_times.size() != c.zoom_distances.size())
+    camera.fail("zoom_distances", "expected as many values as zoom_times");
+  for (std::size_t k = 1; k < c.zoom_times.size(); ++k)
+    if (c.zoom_times[k] <= c.zoom_times[k - 1])
+      camera.fail("zoom_times", "expected increasing times");
+  for (auto& t : c.zoom_times) t *= u.time;
+  for (auto& d : c.zoom_distances) d *= u.length;
+  camera.finish();
+  return c;
+}
+
+// Fills in all of s.render but write_frames, which [output] holds.
+void read_render(TableReader render, Scene& s) {
+  RenderSpec& r = s.render;
+  using Spec = RenderSpec;
+  r.mode = render.choice<Spec::Mode>(
+      "mode", Spec::Mode::sprites,
+      {{"sprites", Spec::Mode::sprites}, {"column_density", Spec::Mode::column_density}});
+  r.colour_by = render.choice<Spec::ColourBy>(
+      "colour_by", Spec::ColourBy::density,
+      {{"density", Spec::ColourBy::density},
+       {"internal_energy", Spec::ColourBy::internal_energy},
+       {"speed", Spec::ColourBy::speed},
+       {"body", Spec::ColourBy::body}});
+  r.colour_map = render.choice<Spec::ColourMap>(
+      "colour_map", Spec::ColourMap::hot,
+      {{"hot", Spec::ColourMap::hot},
+       {"viridis", Spec::ColourMap::viridis},
+       {"inferno", Spec::ColourMap::inferno}});
+  if (render.has("colour_min")) r.colour_min = render.number("colour_min", 0, Range::positive());
+  if (render.has("colour_max")) r.colour_max = render.number("colour_max", 0, Range::positive());
+  if (r.colour_min && r.colour_max && *r.colour_min >= *r.colour_max)
+    render.fail("colour_max", "expected colour_max > colour_min");
+  r.sprite_scale = render.number("sprite_scale", 1.0, Range::positive());
+  r.exposure = render.number("exposure", 3.0, Range::positive());
+  r.time_label = render.boolean("time_label", true);
+  r.scale_bar = render.boolean("scale_bar", true);
+  r.colour_bar = render.boolean("colour_bar", true);
+  r.title = render.text("title", s.title);
+  r.trail_frames = static_cast<int>(render.integer("trail_frames", 0, 0, 1000));
+  r.preset = render.choice<Spec::Preset>(
+      "preset", Spec::Preset::none,
+      {{"", Spec::Preset::none}, {"720p", Spec::Preset::hd720}, {"1080p", Spec::Preset::hd1080}});
+  r.roche_planet = render.text("roche_planet", "");
+  r.roche_moon = render.text("roche_moon", "");
+  if (!r.roche_planet.empty() && !has_body(s.bodies, r.roche_planet))
+    render.fail("roche_planet", fmt::format("expected the name of a body, got \"{}\"", r.roche_planet));
+  if (!r.roche_moon.empty() && !has_body(s.bodies, r.roche_moon))
+    render.fail("roche_moon", fmt::format("expected the name of a body, got \"{}\"", r.roche_moon));
+  render.finish();
+}
+
 }  // namespace
 
+// A reader that needs another table's values comes after it; of several problems in a file, the
+// first one met is reported.
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   toml::table root = parse_scene_file(file);
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
@@ -187,206 +428,24 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   s.centre_of_mass_frame = top.boolean("centre_of_mass_frame", true);
   s.units = read_units(top.table("units"));
-  const Units& u = s.units;
-
-  TableReader time = top.table("time");
-  s.start_time = time.number("start", 0, Range::non_negative()) * u.time;
-  s.end_time = time.required_number("end", {s.start_time / u.time, INFINITY, true, false}) * u.time;
-  time.finish();
-
-  TableReader output = top.table("output");
-  s.output_interval = output.required_number(
-      "interval", {0, (s.end_time - s.start_time) / u.time, true, false}) * u.time;
-  s.fps = static_cast<int>(output.integer("fps", 30, 1, 240));
-  s.render.write_frames = output.boolean("frames", false);
-  output.finish();
+  read_time(top.table("time"), s);
+  read_output(top.table("output"), s);
 
   TableReader resolution = top.table("resolution");
-  s.particles = static_cast<std::size_t>(resolution.integer("particles", 1000, 1, 100'000'000));
-  s.width = static_cast<int>(resolution.integer("width", 1280, 2, 8192));
-  s.height = static_cast<int>(resolution.integer("height", 720, 2, 8192));
-  if (s.width % 2) resolution.fail("width", fmt::format("expected an even number (H.264 4:2:0), got {}", s.width));
-  if (s.height % 2) resolution.fail("height", fmt::format("expected an even number (H.264 4:2:0), got {}", s.height));
-
+  read_resolution(resolution, s);
   TableReader bodies_table = top.table("bodies");
-  for (const auto& name : bodies_table.table_names())
-    s.bodies.push_back(read_body(bodies_table.table(name), name, u));
-  bodies_table.finish();
-  if (std::none_of(s.bodies.begin(), s.bodies.end(),
-                   [](const BodySpec& b) { return b.kind == BodySpec::Kind::gas; }))
-    bodies_table.fail("", "expected at least one [bodies.NAME] table with kind = \"gas\"");
+  s.bodies = read_bodies(bodies_table, s.units);
   share_particles(s.bodies, s.particles, resolution);
   resolution.finish();
 
-  TableReader physics = top.table("physics");
-  PhysicsConfig& p = s.physics;
-  {
-    TableReader sph = physics.table("sph");
-    p.hydro.enabled = sph.boolean("enabled", true);
-    p.hydro.smoothing.target_neighbours = sph.number("neighbours", 57, {2, 1000});
-    p.hydro.smoothing.h_min = sph.number("h_min", 0, Range::positive()) * u.length;
-    p.hydro.smoothing.h_max = sph.number("h_max", 0, Range::positive()) * u.length;
-    if (p.hydro.smoothing.h_max > 0 && p.hydro.smoothing.h_min > p.hydro.smoothing.h_max)
-      sph.fail("h_min", "expected h_min <= h_max");
-    sph.finish();
-
-    TableReader viscosity = physics.table("viscosity");
-    p.hydro.viscosity_enabled = viscosity.boolean("enabled", true);
-    p.hydro.viscosity.alpha = viscosity.number("alpha", 1.0, Range::non_negative());
-    p.hydro.viscosity.beta = viscosity.number("beta", 2.0, Range::non_negative());
-    p.hydro.viscosity.eta2 = viscosity.number("eta2", 0.01, Range::positive());
-    viscosity.finish();
-
-    TableReader gravity = physics.table("gravity");
-    p.gravity.enabled = gravity.boolean("enabled", true);
-    const std::string method = gravity.choice("method", "fmm", {"direct", "barnes-hut", "fmm"});
-    // theta and quadrupole are read for every method so that --set physics.gravity.method=...
-    // sweeps work on any scene; methods ignore what they do not use.
-    const Range theta_range{0, 2, true, false};
-    if (method == "direct") {
-      gravity.number("theta", 0, theta_range);
-      gravity.boolean("quadrupole", true);
-      p.gravity.method = gravity::DirectSettings{};
-    } else if (method == "barnes-hut") {
-      gravity::BarnesHutSettings bh;
-      bh.theta = gravity.number("theta", bh.theta, theta_range);
-      bh.quadrupole = gravity.boolean("quadrupole", bh.quadrupole);
-      p.gravity.method = bh;
-    } else {
-      gravity::FmmSettings fmm;
-      fmm.theta = gravity.number("theta", fmm.theta, theta_range);
-      gravity.boolean("quadrupole", true);
-      p.gravity.method = fmm;
-    }
-    s.softening_factor = gravity.number("softening", 1.0, Range::positive());
-    gravity.finish();
-
-    p.eos = read_eos(physics.table("eos"), s.bodies, p.gravity.G);
-  }
-  physics.finish();
-
-  TableReader integrator = top.table("integrator");
-  const std::string type = integrator.choice("type", "beeman", {"beeman", "leapfrog"});
-  const bool block = integrator.boolean("block", false);
-  if (type == "leapfrog") {
-    p.integrator = LeapfrogIntegrator{block};
-  } else {
-    // Beeman's weights need a(t - dt) of the same particle at the previous step of the same
-    // length; on a block time-line particles step at different times, so it runs global only.
-    if (block) integrator.fail("block", "block time steps need type = \"leapfrog\" (Beeman runs global steps only)");
-    p.integrator = BeemanIntegrator{};
-  }
-  p.timestep.courant = integrator.number("courant", 0.3, {0, 1, true, false});
-  p.timestep.max_dt = integrator.number("max_dt", 0, Range::positive()) * u.time;
-  p.timestep.velocity_limiter = integrator.boolean("velocity_limiter", true);
-  p.timestep.timestep_limiter = integrator.boolean("timestep_limiter", true);
-  s.max_energy_error = integrator.number("max_energy_error", 0.1, Range::positive());
-  integrator.finish();
-
-  TableReader sinks = top.table("sinks");
-  p.sinks.enabled = sinks.boolean("enabled", false);
-  if (p.sinks.enabled && !(p.gravity.enabled && p.hydro.enabled))
-    sinks.fail("enabled", "sinks need physics.gravity.enabled and physics.sph.enabled");
-  const auto sink_number = [&](std::string_view key) {
-    return p.sinks.enabled ? sinks.required_number(key, Range::positive())
-                           : sinks.number(key, 0, Range::positive());
-  };
-  p.sinks.density_threshold = sink_number("density_threshold");  // kg/m^3, SI like the EOS's
-  p.sinks.accretion_radius = sink_number("accretion_radius") * u.length;
-  p.sinks.angular_momentum_check = sinks.boolean("angular_momentum_check", true);
-  p.sinks.softening = sinks.number("softening", 0, Range::non_negative()) * u.length;
-  sinks.finish();
-
-  add_circular_orbits(s.bodies, bodies_table, p.gravity.G);
-
-  if (top.has("collision")) {
-    TableReader collision = top.table("collision");
-    CollisionSpec c;
-    c.target = collision.text("target", "");
-    c.impactor = collision.text("impactor", "");
-    auto body_named = [&](const std::string& name, std::string_view key) -> const BodySpec& {
-      const auto found = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
-        return b.name == name && b.kind == BodySpec::Kind::gas;
-      });
-      if (found == s.bodies.end())
-        collision.fail(key, fmt::format("expected the name of a gas body, got \"{}\"", name));
-      return *found;
-    };
-    const BodySpec& target = body_named(c.target, "target");
-    const BodySpec& impactor = body_named(c.impactor, "impactor");
-    if (c.target == c.impactor) collision.fail("impactor", "expected a body other than the target");
-    c.speed = collision.required_number("speed", Range::positive()) * u.velocity;
-    c.angle = collision.number("angle", 45, {0, 90, false, true}) * constants::pi / 180;
-    c.start_separation = collision.number("start_separation", 3, {1, 1000, true, false}) *
-                         (target.radius + impactor.radius);
-    collision.finish();
-    s.collision = c;
-  }
+  read_physics(top.table("physics"), s);
+  read_integrator(top.table("integrator"), s);
+  read_sinks(top.table("sinks"), s);
+  add_circular_orbits(s.bodies, bodies_table, s.physics.gravity.G);
+  if (top.has("collision")) s.collision = read_collision(top.table("collision"), s);
   s.cache_relaxed_bodies = top.boolean("cache_relaxed_bodies", true);
-
-  TableReader camera = top.table("camera");
-  s.camera.target = camera.vector3("target", Vec3::Zero()) * u.length;
-  s.camera.up = camera.vector3("up", Vec3::UnitY());
-  s.camera.fov_deg = camera.number("fov", 40, {0, 180, true, true});
-  if (camera.has("position")) {
-    s.camera.position = camera.vector3("position", Vec3::Zero()) * u.length;
-  } else {
-    // Far enough along +z to see every body whole.
-    double extent = 0;
-    for (const auto& b : s.bodies)
-      extent = std::max(extent, (b.position - s.camera.target).norm() + 2 * b.radius);
-    const double half_fov = 0.5 * s.camera.fov_deg * constants::pi / 180;
-    s.camera.position = s.camera.target + Vec3(0, 0, 1.2 * extent / std::tan(half_fov));
-  }
-  if ((s.camera.position - s.camera.target).norm() <= 0) camera.fail("position", "equals the target");
-  if (s.camera.up.norm() <= 0 || s.camera.up.cross(s.camera.position - s.camera.target).norm() <= 0)
-    camera.fail("up", "expected a direction not along the line of sight");
-  s.camera.mode = camera.choice("mode", "fixed", {"fixed", "orbit", "follow"});
-  s.camera.orbit_period = camera.number("orbit_period", 0, Range::positive()) * u.time;
-  if (s.camera.mode == "orbit" && s.camera.orbit_period <= 0)
-    camera.fail("orbit_period", "missing; expected a number > 0 for mode = \"orbit\"");
-  const auto body_exists = [&](const std::string& name) {
-    return std::any_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) { return b.name == name; });
-  };
-  s.camera.follow = camera.text("follow", "");
-  if (s.camera.mode == "follow" && !body_exists(s.camera.follow))
-    camera.fail("follow", fmt::format("expected the name of a body, got \"{}\"", s.camera.follow));
-  s.camera.follow_smoothing = camera.number("follow_smoothing", 0, Range::non_negative()) * u.time;
-  s.camera.zoom_times = camera.numbers("zoom_times", Range::non_negative());
-  s.camera.zoom_distances = camera.numbers("zoom_distances", Range::positive());
-  if (s.camera.zoom_times.size() != s.camera.zoom_distances.size())
-    camera.fail("zoom_distances", "expected as many values as zoom_times");
-  for (std::size_t k = 1; k < s.camera.zoom_times.size(); ++k)
-    if (s.camera.zoom_times[k] <= s.camera.zoom_times[k - 1])
-      camera.fail("zoom_times", "expected increasing times");
-  for (auto& t : s.camera.zoom_times) t *= u.time;
-  for (auto& d : s.camera.zoom_distances) d *= u.length;
-  camera.finish();
-
-  TableReader render = top.table("render");
-  RenderSpec& r = s.render;
-  r.mode = render.choice("mode", "sprites", {"sprites", "column_density"});
-  r.colour_by = render.choice("colour_by", "density", {"density", "internal_energy", "speed", "body"});
-  r.colour_map = render.choice("colour_map", "hot", {"hot", "viridis", "inferno"});
-  if (render.has("colour_min")) r.colour_min = render.number("colour_min", 0, Range::positive());
-  if (render.has("colour_max")) r.colour_max = render.number("colour_max", 0, Range::positive());
-  if (r.colour_min && r.colour_max && *r.colour_min >= *r.colour_max)
-    render.fail("colour_max", "expected colour_max > colour_min");
-  r.sprite_scale = render.number("sprite_scale", 1.0, Range::positive());
-  r.exposure = render.number("exposure", 3.0, Range::positive());
-  r.time_label = render.boolean("time_label", true);
-  r.scale_bar = render.boolean("scale_bar", true);
-  r.colour_bar = render.boolean("colour_bar", true);
-  r.title = render.text("title", s.title);
-  r.trail_frames = static_cast<int>(render.integer("trail_frames", 0, 0, 1000));
-  r.preset = render.choice("preset", "", {"", "720p", "1080p"});
-  r.roche_planet = render.text("roche_planet", "");
-  r.roche_moon = render.text("roche_moon", "");
-  if (!r.roche_planet.empty() && !body_exists(r.roche_planet))
-    render.fail("roche_planet", fmt::format("expected the name of a body, got \"{}\"", r.roche_planet));
-  if (!r.roche_moon.empty() && !body_exists(r.roche_moon))
-    render.fail("roche_moon", fmt::format("expected the name of a body, got \"{}\"", r.roche_moon));
-  render.finish();
+  s.camera = read_camera(top.table("camera"), s);
+  read_render(top.table("render"), s);
 
   top.finish();
   return s;

@@ -51,9 +51,10 @@ struct CameraSpec {
   Vec3 target = Vec3::Zero();
   Vec3 up = Vec3(0, 1, 0);
   double fov_deg = 40;
-  // Motion: "fixed", "orbit" (about z, once per orbit_period) or "follow" (a body's centre of
-  // mass, smoothed over follow_smoothing).
-  std::string mode = "fixed";
+  // Motion: fixed, orbit (about z, once per orbit_period) or follow (a body's centre of mass,
+  // smoothed over follow_smoothing).
+  enum class Mode { fixed, orbit, follow };
+  Mode mode = Mode::fixed;
   double orbit_period = 0;   // s
   std::string follow;        // body name
   double follow_smoothing = 0;  // s
@@ -62,16 +63,26 @@ struct CameraSpec {
 };
 
 struct RenderSpec {
-  std::string mode = "sprites";    // or "column_density" (SPLASH-like, logarithmic)
-  std::string colour_by = "density";  // density, internal_energy, speed or body
-  std::string colour_map = "hot";  // hot, viridis or inferno
-  std::optional<double> colour_min, colour_max;  // SI units of the quantity; else from frame 0
+  // Sprites, or the column density through the gas (SPLASH-like, logarithmic).
+  enum class Mode { sprites, column_density };
+  // What a sprite's colour shows: a quantity of the gas, or the body it came from.
+  enum class ColourBy { density, internal_energy, speed, body };
+  enum class ColourMap { hot, viridis, inferno };
+  // A named frame size that replaces the resolution's width and height.
+  enum class Preset { none, hd720, hd1080 };
+
+  Mode mode = Mode::sprites;
+  ColourBy colour_by = ColourBy::density;
+  ColourMap colour_map = ColourMap::hot;
+  // SI units of the quantity (kg/m^3, J/kg, m/s; kg/m^2 for the column density); else from
+  // frame 0.
+  std::optional<double> colour_min, colour_max;
   double sprite_scale = 1.0;
   double exposure = 3.0;
   bool time_label = true, scale_bar = true, colour_bar = true;
   std::string title;               // drawn at the top; empty: none
   int trail_frames = 0;            // particle trails over the last k frames (0: none)
-  std::string preset;              // "720p" or "1080p" (else the resolution's width and height)
+  Preset preset = Preset::none;
   // The fluid Roche limit of a moon around a planet, drawn as a dashed circle.
   std::string roche_planet, roche_moon;
   bool write_frames = false;       // PNG per frame beside the movie

@@ -118,13 +118,20 @@ std::string TableReader::text(std::string_view key, std::string fallback) {
   return node->value<std::string>().value();
 }
 
+std::size_t TableReader::choice_index(std::string_view key, std::string fallback,
+                                      std::span<const std::string_view> names) {
+  const std::string value = text(key, std::move(fallback));
+  const auto found = std::find(names.begin(), names.end(), value);
+  if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
+  std::string options;
+  for (const auto& option : names) options += (options.empty() ? "\"" : ", \"") + std::string(option) + "\"";
+  fail(key, fmt::format("expected one of {}, got \"{}\"", options, value));
+}
+
 std::string TableReader::choice(std::string_view key, std::string fallback,
                                 std::initializer_list<std::string_view> allowed) {
-  std::string value = text(key, std::move(fallback));
-  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
-  std::string options;
-  for (const auto& option : allowed) options += (options.empty() ? "\"" : ", \"") + std::string(option) + "\"";
-  fail(key, fmt::format("expected one of {}, got \"{}\"", options, value));
+  const std::size_t k = choice_index(key, std::move(fallback), {allowed.begin(), allowed.size()});
+  return std::string(allowed.begin()[k]);
 }
 
 Vec3 TableReader::vector3(std::string_view key, Vec3 fallback) {

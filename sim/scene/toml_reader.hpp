@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,6 +51,16 @@ class TableReader {
   std::string text(std::string_view key, std::string fallback);
   std::string choice(std::string_view key, std::string fallback,
                      std::initializer_list<std::string_view> allowed);
+  // A name standing for a value, e.g. {"orbit", CameraSpec::Mode::orbit}.
+  template <typename T>
+  struct Named {
+    std::string_view name;
+    T value;
+  };
+  // The value named by the key's string (absent: `fallback`), so that a choice is decided once,
+  // here, and never compared as a string again; refused as the choice() above is.
+  template <typename T>
+  T choice(std::string_view key, T fallback, std::initializer_list<Named<T>> named);
   Vec3 vector3(std::string_view key, Vec3 fallback);
   // An array of numbers, each in range; absent: empty.
   std::vector<double> numbers(std::string_view key, Range range = {});
@@ -66,12 +77,26 @@ class TableReader {
 
  private:
   const toml::node* get(std::string_view key);
+  // The position in `names` of the key's string (absent: of `fallback`); fails naming them all.
+  std::size_t choice_index(std::string_view key, std::string fallback,
+                           std::span<const std::string_view> names);
 
   const toml::table* table_;
   std::string path_;
   std::shared_ptr<const Source> source_;
   std::set<std::string, std::less<>> known_;
 };
+
+template <typename T>
+T TableReader::choice(std::string_view key, T fallback, std::initializer_list<Named<T>> named) {
+  std::vector<std::string_view> names;
+  std::string fallback_name;
+  for (const Named<T>& option : named) {
+    names.push_back(option.name);
+    if (option.value == fallback) fallback_name = option.name;
+  }
+  return named.begin()[choice_index(key, std::move(fallback_name), names)].value;
+}
 
 // Parses a scene file, reporting syntax errors with their line.
 toml::table parse_scene_file(const std::filesystem::path& file);

@@ -150,12 +150,11 @@ TEST(FollowSmoother, MovesTheCameraWithTheTarget) {
   expect_near(offset, {9, -2, 3}, kTolerance);  // the base camera's own offset
 }
 
-TEST(Presets, NameTheLectureSizes) {
-  EXPECT_EQ(frame_size_preset("1080p").width, 1920);
-  EXPECT_EQ(frame_size_preset("1080p").height, 1080);
-  EXPECT_EQ(frame_size_preset("720p").width, 1280);
-  EXPECT_EQ(frame_size_preset("720p").height, 720);
-  EXPECT_THROW(frame_size_preset("4k"), std::invalid_argument);
+TEST(FramePresets, NameTheLectureSizes) {
+  EXPECT_EQ(frame_size(FramePreset::hd1080).width, 1920);
+  EXPECT_EQ(frame_size(FramePreset::hd1080).height, 1080);
+  EXPECT_EQ(frame_size(FramePreset::hd720).width, 1280);
+  EXPECT_EQ(frame_size(FramePreset::hd720).height, 720);
 }
 
 }  // namespace

@@ -26,3 +26,8 @@ sphlab_test(test_sim_validation LABEL validation
     test_scene_gravity.cpp
   LIBS sphlab_sim)
 target_compile_definitions(test_sim_validation PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What the program hands the renderer of a simulation (sim/app/frame_view).
+sphlab_test(test_frame_view LABEL unit
+  SOURCES test_frame_view.cpp
+  LIBS sphlab_frame_views)

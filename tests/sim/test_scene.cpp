@@ -129,6 +129,20 @@ TEST_F(BadScene, UnknownChoiceIsRefused) {
                  {"physics.eos.type", "\"polytrope\"", "tillotson"});
 }
 
+TEST_F(BadScene, UnknownRenderAndCameraChoicesAreRefusedNamingTheAllowedOnes) {
+  expect_refused(roche_scene, "--set render.colour_by=temperature",
+                 {"roche.toml", "render.colour_by",
+                  R"(expected one of "density", "internal_energy", "speed", "body", got "temperature")"});
+  expect_refused(scene_with(R"(\[render\])", "[render]\nmode = \"volume\""), "",
+                 {"edited.toml", "render.mode", R"("sprites", "column_density")", "volume"});
+  expect_refused(roche_scene, "--set render.colour_map=jet",
+                 {"render.colour_map", R"("hot", "viridis", "inferno")", "jet"});
+  expect_refused(roche_scene, "--set render.preset=4k",
+                 {"render.preset", R"("", "720p", "1080p")", "4k"});
+  expect_refused(roche_scene, "--set camera.mode=spin",
+                 {"camera.mode", R"("fixed", "orbit", "follow")", "spin"});
+}
+
 TEST_F(BadScene, BeemanOnBlockStepsIsRefused) {
   // Beeman's corrector (eq. 60) needs every particle's previous step; on a block time-line the
   // particles step at different times, so the combination would be wrong, and is refused.
@@ -150,7 +164,7 @@ TEST(Scene, OverridesReplaceValuesByDottedPath) {
                                                "bodies.moon.position=[25000, 0, 0]",
                                                "render.colour_map=viridis"});
   EXPECT_EQ(scene.particles, 1500u);
-  EXPECT_EQ(scene.render.colour_map, "viridis");
+  EXPECT_EQ(scene.render.colour_map, RenderSpec::ColourMap::viridis);
   const auto moon = std::find_if(scene.bodies.begin(), scene.bodies.end(),
                                  [](const BodySpec& b) { return b.name == "moon"; });
   ASSERT_NE(moon, scene.bodies.end());
@@ -158,6 +172,28 @@ TEST(Scene, OverridesReplaceValuesByDottedPath) {
   EXPECT_EQ(moon->particles, 1500u);              // the only gas body takes every particle
   // The circular velocity is added around the planet: v = sqrt(G (M + m) / d).
   EXPECT_NEAR(moon->velocity.norm(), std::sqrt(constants::G * (5.972e24 + 7.342e22) / 25000e3), 1e-6);
+}
+
+TEST(Scene, RenderAndCameraChoicesAreReadAsTheirNamedValues) {
+  const Scene defaults = load_scene(roche_scene, {});  // names neither mode nor preset
+  EXPECT_EQ(defaults.camera.mode, CameraSpec::Mode::fixed);
+  EXPECT_EQ(defaults.render.mode, RenderSpec::Mode::sprites);
+  EXPECT_EQ(defaults.render.preset, RenderSpec::Preset::none);
+
+  const Scene chosen = load_scene(
+      roche_scene, {"camera.mode=orbit", "camera.orbit_period=2", "render.mode=column_density",
+                    "render.colour_by=speed", "render.colour_map=inferno", "render.preset=1080p"});
+  EXPECT_EQ(chosen.camera.mode, CameraSpec::Mode::orbit);
+  EXPECT_DOUBLE_EQ(chosen.camera.orbit_period, 2 * 3600.0);  // hours in the file
+  EXPECT_EQ(chosen.render.mode, RenderSpec::Mode::column_density);
+  EXPECT_EQ(chosen.render.colour_by, RenderSpec::ColourBy::speed);
+  EXPECT_EQ(chosen.render.colour_map, RenderSpec::ColourMap::inferno);
+  EXPECT_EQ(chosen.render.preset, RenderSpec::Preset::hd1080);
+
+  const Scene follow = load_scene(roche_scene, {"camera.mode=follow", "camera.follow=moon",
+                                                "render.colour_by=body"});
+  EXPECT_EQ(follow.camera.mode, CameraSpec::Mode::follow);
+  EXPECT_EQ(follow.render.colour_by, RenderSpec::ColourBy::body);
 }
 
 TEST(Scene, UnitsAreConvertedToSI) {
