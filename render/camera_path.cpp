@@ -5,36 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "render/vec3.hpp"
+
 namespace sphlab::render {
 namespace {
-
-using Vec3 = std::array<double, 3>;
-
-Vec3 add(const Vec3& a, const Vec3& b) {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-Vec3 subtract(const Vec3& a, const Vec3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec3 scaled(const Vec3& a, double s) {
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double length(const Vec3& a) {
-  return std::sqrt(dot(a, a));
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// A unit vector perpendicular to the unit vector `axis`.
-Vec3 perpendicular(const Vec3& axis) {
-  const Vec3 helper = std::abs(axis[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 p = cross(axis, helper);
-  return scaled(p, 1 / length(p));
-}
 
 // Fritsch–Carlson slopes: the mean of the neighbouring secants' slopes where they agree in sign,
 // zero at extrema and at the first and last keys (the value is held beyond them), and limited

@@ -4,27 +4,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "render/vec3.hpp"
+
 namespace sphlab::render {
 namespace {
-
-using Vec3 = std::array<double, 3>;
-
-Vec3 subtract(const Vec3& a, const Vec3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double length(const Vec3& a) {
-  return std::sqrt(dot(a, a));
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 normalised(const Vec3& a) {
-  const double n = length(a);
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
 
 // The world axis most perpendicular to `direction`.
 Vec3 least_aligned_axis(const Vec3& direction) {

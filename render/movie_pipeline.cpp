@@ -1,22 +1,16 @@
 #include "render/movie_pipeline.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "common/stopwatch.hpp"
 #include "render/particle_renderer.hpp"
 #include "render/png_writer.hpp"
 #include "render/trails.hpp"
 
 namespace sphlab::render {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 MovieSettings validated(MovieSettings settings) {
   if (settings.video.width != settings.render.width ||
@@ -68,10 +62,10 @@ void MoviePipeline::submit(FrameView frame) {
   if (finish_requested_) throw std::logic_error("MoviePipeline::submit after finish()");
   rethrow_worker_error();
   if (queue_.size() >= settings_.queue_capacity) {
-    const Clock::time_point start = Clock::now();
+    const Stopwatch blocked;
     space_available_.wait(
         lock, [&] { return queue_.size() < settings_.queue_capacity || worker_error_ != nullptr; });
-    stats_.submit_blocked_seconds += seconds_since(start);
+    stats_.submit_blocked_seconds += blocked.seconds();
     rethrow_worker_error();
   }
   queue_.push_back(std::move(frame));
@@ -128,19 +122,19 @@ void MoviePipeline::process_frames(ParticleRenderer& renderer, VideoEncoder& enc
     if (trails) trails->remember(frame);
     double png_seconds = 0;
     if (settings_.frame_folder) {
-      const Clock::time_point start = Clock::now();
+      const Stopwatch png;
       write_png(frame_file(*settings_.frame_folder, index), image);
-      png_seconds = seconds_since(start);
+      png_seconds = png.seconds();
     }
-    const Clock::time_point start = Clock::now();
+    const Stopwatch encode;
     encoder.write_frame(image);
-    add_frame_stats(renderer.last_draw_seconds(), png_seconds, seconds_since(start));
+    add_frame_stats(renderer.last_draw_seconds(), png_seconds, encode.seconds());
   }
   if (cancelled()) return;  // the encoder's destructor discards the partial movie
-  const Clock::time_point start = Clock::now();
+  const Stopwatch flush;
   encoder.finish();
   std::lock_guard lock(mutex_);
-  stats_.encode_seconds += seconds_since(start);
+  stats_.encode_seconds += flush.seconds();
 }
 
 bool MoviePipeline::take_next(FrameView& frame) {

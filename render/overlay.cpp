@@ -5,21 +5,18 @@
 #include <cstdio>
 #include <numbers>
 
+#include "common/constants.hpp"
 #include "render/colour_map.hpp"
 #include "render/text_renderer.hpp"
+#include "render/vec3.hpp"
 
 namespace sphlab::render {
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 constexpr std::array<float, 3> kWhite{1, 1, 1};
 constexpr std::array<float, 3> kBlack{0, 0, 0};
 // Dark edges around bars and lines, so they read on light and dark gas alike.
 constexpr float kEdgeOpacity = 0.85f;
-constexpr double kYear = 365.25 * 86400;                                   // Julian year, s
-constexpr double kAstronomicalUnit = 1.495978707e11;                       // m (IAU 2012)
-constexpr double kParsec = kAstronomicalUnit * 648000 / std::numbers::pi;  // m (IAU 2015)
 
 std::string printf_string(const char* format, double value) {
   char text[64];
@@ -61,16 +58,6 @@ std::string trimmed(std::string text) {
   while (text.back() == '0') text.pop_back();
   if (text.back() == '.') text.pop_back();
   return text;
-}
-
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 scaled(const Vec3& a, double s) {
-  return {a[0] * s, a[1] * s, a[2] * s};
 }
 
 // Screen position (row 0 at the top) of a world point, or nothing behind the camera.
@@ -147,13 +134,11 @@ class LineCanvas {
 
 void draw_dashed_circle(Image& image, const DashedCircle& circle,
                         const CameraProjection& projection, const OverlayLayout& layout) {
-  const double normal_length = std::sqrt(dot(circle.normal, circle.normal));
+  const double normal_length = length(circle.normal);
   if (!(circle.radius > 0 && normal_length > 0)) return;
   const Vec3 normal = scaled(circle.normal, 1 / normal_length);
   // Two unit vectors spanning the circle's plane.
-  const Vec3 helper = std::abs(normal[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 u = cross(normal, helper);
-  u = scaled(u, 1 / std::sqrt(dot(u, u)));
+  const Vec3 u = perpendicular(normal);
   const Vec3 v = cross(normal, u);
 
   // Enough points that each chord is about two pixels long at the centre's distance.
@@ -235,9 +220,10 @@ std::string format_elapsed_time(double seconds) {
     const char* name;
     double seconds;
   };
+  using constants::year;
   static constexpr Unit kUnits[] = {
       {"s", 1},      {"min", 60},          {"h", 3600},          {"days", 86400},
-      {"yr", kYear}, {"kyr", 1e3 * kYear}, {"Myr", 1e6 * kYear}, {"Gyr", 1e9 * kYear}};
+      {"yr", year},  {"kyr", 1e3 * year},  {"Myr", 1e6 * year},  {"Gyr", 1e9 * year}};
   if (!(seconds > 0))
     return seconds == 0 ? "t = 0 s" : "t = " + printf_string("%.3g", seconds) + " s";
   const Unit* unit = &kUnits[0];
@@ -258,9 +244,9 @@ RoundLength round_length_at_most(double max_metres) {
   };
   static constexpr Unit kUnits[] = {{"m", 1, 0},
                                     {"km", 1e3, 1e3},
-                                    {"AU", kAstronomicalUnit, 0.1 * kAstronomicalUnit},
-                                    {"pc", kParsec, 0.1 * kParsec},
-                                    {"kpc", 1e3 * kParsec, 1e3 * kParsec}};
+                                    {"AU", constants::AU, 0.1 * constants::AU},
+                                    {"pc", constants::parsec, 0.1 * constants::parsec},
+                                    {"kpc", 1e3 * constants::parsec, 1e3 * constants::parsec}};
   const Unit* unit = &kUnits[0];
   for (const Unit& candidate : kUnits) {
     if (max_metres >= candidate.from) unit = &candidate;

@@ -1,13 +1,13 @@
 #include "render/particle_renderer.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/stopwatch.hpp"
 #include "render/camera_projection.hpp"
 #include "render/colour_map.hpp"
 #include "render/gl.hpp"
@@ -318,7 +318,7 @@ Image ParticleRenderer::draw_frame(const FrameView& frame, const RenderSettings&
     require(frame.id.size() == frame.size(),
             "trails need FrameView::id for all " + std::to_string(frame.size()) + " particles");
   }
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch draw_time;
   context_->make_current();
 
   const CameraProjection projection = make_projection(frame.camera, width_, height_);
@@ -346,8 +346,7 @@ Image ParticleRenderer::draw_frame(const FrameView& frame, const RenderSettings&
     overlay_->paint(image, frame, settings, projection,
                     colour_bar_scale(settings, column.min, column.max));
   }
-  last_draw_seconds_ =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  last_draw_seconds_ = draw_time.seconds();
   return image;
 }
 
