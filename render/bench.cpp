@@ -3,19 +3,21 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <numeric>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/plummer.hpp"
+#include "common/stopwatch.hpp"
 #include "render/frame.hpp"
 #include "render/particle_renderer.hpp"
 #include "render/trails.hpp"
+#include "render/vec3.hpp"
 #include "render/video_encoder.hpp"
 
 namespace sphlab::render {
@@ -23,14 +25,10 @@ namespace {
 
 constexpr std::size_t kMaxStoredFrames = 32;
 
-// Plummer sphere of unit mass and unit scale radius: density 3/(4 pi) (1 + r^2)^(-5/2).
-double plummer_density(double r) {
-  return 3.0 / (4.0 * std::numbers::pi) * std::pow(1.0 + r * r, -2.5);
-}
-
+// A Plummer sphere of unit mass and scale radius cut off at 10 scale radii: the far tail would
+// only shrink the visible cloud.
 FrameView plummer_cloud(std::size_t particles) {
-  std::mt19937_64 random(20240531);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto positions = plummer_positions(particles, 20240531, 1.0, plummer_mass_within(10.0));
   FrameView frame;
   frame.position.reserve(3 * particles);
   frame.smoothing_length.reserve(particles);
@@ -41,18 +39,9 @@ FrameView plummer_cloud(std::size_t particles) {
   frame.body_colours = {{0.9f, 0.6f, 0.3f}};
   frame.id.resize(particles);
   std::iota(frame.id.begin(), frame.id.end(), 0u);
-  while (frame.size() < particles) {
-    // Inverse of the enclosed-mass profile M(r) = r^3 / (1 + r^2)^(3/2).
-    const double mass_fraction = unit(random);
-    const double r = 1.0 / std::sqrt(std::pow(mass_fraction, -2.0 / 3.0) - 1.0);
-    if (!(r < 10.0)) continue;  // the far tail would only shrink the visible cloud
-    const double cos_theta = 2.0 * unit(random) - 1.0;
-    const double phi = 2.0 * std::numbers::pi * unit(random);
-    const double sin_theta = std::sqrt(1.0 - cos_theta * cos_theta);
-    frame.position.push_back(static_cast<float>(r * sin_theta * std::cos(phi)));
-    frame.position.push_back(static_cast<float>(r * sin_theta * std::sin(phi)));
-    frame.position.push_back(static_cast<float>(r * cos_theta));
-    const double density = plummer_density(r);
+  for (const std::array<double, 3>& p : positions) {
+    for (const double x : p) frame.position.push_back(static_cast<float>(x));
+    const double density = plummer_density(length(p));
     // SPH-like support radius: about two interparticle spacings at the local density.
     frame.smoothing_length.push_back(static_cast<float>(2.0 * std::cbrt(particle_mass / density)));
     frame.scalar.push_back(static_cast<float>(density));
@@ -76,8 +65,8 @@ void turn_about_z(FrameView& frame, double angle) {
 
 // The camera turns as a scene's orbiting camera does, one turn in 20 s of 30 fps video: frame
 // cost depends on how much the view changes between frames (the splat order carries over), so
-// a bench that spun the camera once round in however many frames it drew would measure 20
-// frames at 2.5x the per-frame cost of 120.
+// a bench that spun the camera once round in however many frames it drew would make short runs
+// look far slower per frame than long ones.
 constexpr int kFramesPerTurn = 600;
 
 Camera orbiting_camera(int frame) {
@@ -86,10 +75,6 @@ Camera orbiting_camera(int frame) {
   camera.position = {6.0 * std::cos(angle), 1.5, 6.0 * std::sin(angle)};
   camera.target = {0, 0, 0};
   return camera;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Frame i of a run that plays the stored frames forwards, then backwards, and so on.
@@ -142,21 +127,21 @@ RenderBenchResult bench_render(const RenderBenchOptions& options) {
   double encode_fps = 0;
   if (options.encode) {
     VideoSettings video;
-    video.output = std::filesystem::temp_directory_path() /
-                   ("sphlab-bench-" + std::to_string(::getpid()) + ".mp4");
+    video.output = options.movie.value_or(std::filesystem::temp_directory_path() /
+                                          ("sphlab-bench-" + std::to_string(::getpid()) + ".mp4"));
     video.width = options.width;
     video.height = options.height;
     double encode_seconds = 0;
     {
       VideoEncoder encoder(video);
-      const auto start = std::chrono::steady_clock::now();
+      const Stopwatch encoding;
       for (int i = 0; i < options.frames; ++i) {
         encoder.write_frame(stored[back_and_forth(static_cast<std::size_t>(i), stored.size())]);
       }
       encoder.finish();
-      encode_seconds = seconds_since(start);
+      encode_seconds = encoding.seconds();
     }
-    std::filesystem::remove(video.output);
+    if (!options.movie) std::filesystem::remove(video.output);
     encode_fps = options.frames / encode_seconds;
   }
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 
 #include "render/frame.hpp"
 
@@ -15,6 +17,8 @@ struct RenderBenchOptions {
   ColourMode mode = ColourMode::sprites;
   int trail_frames = 0;  // > 0: also draw trails this many frames long
   bool encode = true;    // also time the H.264 encoder on the frames drawn
+  // Where to keep the encoded movie; unset: a temporary file, deleted afterwards.
+  std::optional<std::filesystem::path> movie;
 };
 
 struct RenderBenchResult {
@@ -26,15 +30,15 @@ struct RenderBenchResult {
   ColourMode mode;
 };
 
-// Draws `frames` frames (after one untimed warm-up frame) of a Plummer sphere of `particles`
-// equal-mass particles with SPH-like smoothing lengths, built from a fixed seed, with the camera
-// orbiting it (and, for trails, the cloud turning about its axis a little every frame); then
-// encodes them to a temporary MP4 that is deleted afterwards. Rendering and encoding are timed
-// separately and do not overlap. At most 32 distinct frames are kept in memory: longer runs encode
-// them back and forth, which keeps the motion continuous. Runs on the calling thread (llvmpipe and
-// the splat preparation use their own threads).
+// Draws `frames` frames (after untimed warm-up frames: one, or as many as the trails are long)
+// of a Plummer sphere of `particles` equal-mass particles with SPH-like smoothing lengths, built
+// from a fixed seed, with the camera orbiting it (and, for trails, the cloud turning about its
+// axis a little every frame); then encodes them to an MP4 of `frames` frames. Rendering and
+// encoding are timed separately and do not overlap. At most 32 distinct frames are kept in
+// memory: longer runs encode them back and forth, which keeps the motion continuous. Runs on the
+// calling thread (llvmpipe and the splat preparation use their own threads).
 RenderBenchResult bench_render(const RenderBenchOptions& options);
-// Sprites, with encoding: the original signature.
+// Sprites at the given size, encoded to a temporary file.
 RenderBenchResult bench_render(std::size_t particles, int width, int height, int frames);
 
 }  // namespace sphlab::render

@@ -5,16 +5,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/plummer.hpp"
+
 namespace sphlab::ic {
 
 namespace {
 
-Vec3 random_direction(std::mt19937_64& random) {
-  std::uniform_real_distribution<double> uniform(-1, 1);
-  const double z = uniform(random);
-  const double phi = 3.14159265358979323846 * uniform(random);
-  const double s = std::sqrt(1 - z * z);
-  return {s * std::cos(phi), s * std::sin(phi), z};
+Vec3 random_unit_vector(std::mt19937_64& random) {
+  const std::array<double, 3> d = random_direction(random);
+  return {d[0], d[1], d[2]};
 }
 
 Particles empty(std::size_t n) {
@@ -30,15 +29,10 @@ Particles empty(std::size_t n) {
 }  // namespace
 
 Particles plummer_sphere(std::size_t n, std::uint64_t seed, double scale_radius) {
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> fraction(0.0, 0.999);
+  const auto positions = plummer_positions(n, seed, scale_radius, 0.999);
   Particles p = empty(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    // M(r) = X  =>  r = a / sqrt(X^(-2/3) - 1)
-    const double x = std::max(fraction(random), 1e-12);
-    const double r = scale_radius / std::sqrt(std::pow(x, -2.0 / 3.0) - 1.0);
-    p.position[i] = r * random_direction(random);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    p.position[i] = Vec3(positions[i][0], positions[i][1], positions[i][2]);
   return p;
 }
 
@@ -46,7 +40,7 @@ Particles uniform_ball(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   Particles p = empty(n);
-  for (std::size_t i = 0; i < n; ++i) p.position[i] = std::cbrt(uniform(random)) * random_direction(random);
+  for (std::size_t i = 0; i < n; ++i) p.position[i] = std::cbrt(uniform(random)) * random_unit_vector(random);
   return p;
 }
 
