@@ -135,9 +135,9 @@ struct RenderSettings {
   // (0: none). Drawn by MoviePipeline, or by ParticleRenderer::draw given a TrailHistory.
   int trail_frames = 0;
   double trail_opacity = 0.8;  // of the newest segment; older ones fade linearly to zero
-  // Trails are drawn for every n-th particle by id, n chosen to keep at most this many: llvmpipe
-  // draws about three million line segments a second on two cores, so 20 000 ten-frame trails
-  // add about 60 ms to a frame.
+  // Trails are drawn for every n-th particle by id, n chosen to keep at most this many: lines
+  // are slow on llvmpipe, and this many ten-frame trails already add a noticeable part of a
+  // frame's cost (README, "Render bench").
   std::size_t trail_max_particles = 20000;
 };
 

@@ -17,8 +17,8 @@ struct VideoSettings {
   int height = 720;
   int fps = 30;
   int crf = 20;  // x264 constant rate factor: lower is better and bigger
-  // x264 speed/size trade-off. On 2 cores at 720p, particle scenes encode about 3x faster with
-  // "veryfast" than with x264's default "medium", at a similar size for the same crf.
+  // x264 speed/size trade-off: particle scenes encode several times faster with "veryfast" than
+  // with x264's default "medium", at a similar size for the same crf (README, "Render bench").
   std::string preset = "veryfast";
 };
 

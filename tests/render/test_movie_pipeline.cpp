@@ -7,6 +7,7 @@
 #include "media_readers.hpp"
 #include "render/movie_pipeline.hpp"
 #include "common/partial_file.hpp"
+#include "common/stopwatch.hpp"
 #include "scratch_folder.hpp"
 
 namespace sphlab::render {
@@ -57,17 +58,23 @@ TEST(MoviePipeline, DeliversEverySubmittedFrameInOrder) {
   settings.frame_folder = folder / "frames";
   constexpr int kFrames = 12;
   {
+    const Stopwatch wall;
     MoviePipeline pipeline(settings);
     for (int i = 0; i < kFrames; ++i) pipeline.submit(frame_with_marker_at(i, kFrames));
     pipeline.finish();
+    const double elapsed = wall.seconds();
     const PipelineStats stats = pipeline.stats();
     EXPECT_EQ(stats.frames_done, static_cast<std::size_t>(kFrames));
+    // One worker draws, saves and encodes each frame in turn: every stage took some time, and
+    // together they took no longer than the pipeline ran (a stage counted twice would).
     EXPECT_GT(stats.render_seconds, 0);
-    EXPECT_GT(stats.encode_seconds, 0);
     EXPECT_GT(stats.png_seconds, 0);
-    // The worker's first draw compiles shaders (a tenth of a second or more) while 12 frames
-    // are offered to a 2-frame queue, so submit() must have waited.
+    EXPECT_GT(stats.encode_seconds, 0);
+    EXPECT_LE(stats.render_seconds + stats.png_seconds + stats.encode_seconds, elapsed);
+    // The worker's first draw compiles shaders while 12 frames are offered to a 2-frame queue,
+    // so submit() must have waited, and only within the run.
     EXPECT_GT(stats.submit_blocked_seconds, 0);
+    EXPECT_LE(stats.submit_blocked_seconds, elapsed);
   }
 
   EXPECT_EQ(testing::decode_video(settings.video.output).frames.size(),
@@ -80,6 +87,19 @@ TEST(MoviePipeline, DeliversEverySubmittedFrameInOrder) {
     previous_column = column;
   }
   EXPECT_FALSE(std::filesystem::exists(*settings.frame_folder / frame_name(kFrames)));
+}
+
+TEST(MoviePipeline, PngTimeIsCountedOnlyWhenFramesAreSaved) {
+  const testing::ScratchFolder folder;
+  MovieSettings settings = small_movie(folder / "movie.mp4");
+  MoviePipeline pipeline(settings);
+  for (int i = 0; i < 3; ++i) pipeline.submit(frame_with_marker_at(i, 3));
+  pipeline.finish();
+  const PipelineStats stats = pipeline.stats();
+  EXPECT_EQ(stats.frames_done, 3u);
+  EXPECT_EQ(stats.png_seconds, 0);
+  EXPECT_GT(stats.render_seconds, 0);
+  EXPECT_EQ(folder.file_count(), 1u);  // the movie alone
 }
 
 TEST(MoviePipeline, DestroyedWithoutFinishLeavesNoMovie) {
