@@ -69,8 +69,14 @@ int run_command(const RunOptions& options) {
   display.message(fmt::format("sphlab: {} — {} particles, {} threads", scene.title, scene.particles,
                               omp_get_max_threads()));
   const Stopwatch setup_clock;
-  InitialState initial =
-      build_initial_state(scene, [&](const std::string& line) { display.message("  " + line); });
+  InitialState initial;
+  try {
+    initial =
+        build_initial_state(scene, [&](const std::string& line) { display.message("  " + line); });
+  } catch (const UnstableSetup& error) {
+    fmt::print(stderr, "sphlab: the set-up is unstable: {}\n", error.what());
+    return 3;
+  }
   Simulation sim(initial.physics, std::move(initial.gas), std::move(initial.points));
   sim.set_time(scene.start_time);
   const int sweeps = sim.initialise(true);

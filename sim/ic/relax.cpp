@@ -1,5 +1,7 @@
 #include "sim/ic/relax.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,7 +36,7 @@ void impose_internal_energy(Particles& p, const RelaxSettings& settings) {
 }  // namespace
 
 RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
-                       const RelaxSettings& settings) {
+                       const RelaxSettings& settings, const RelaxProgress& progress) {
   double mass = 0;
   for (const double m : body.mass) mass += m;
   RelaxReport report;
@@ -55,17 +57,29 @@ RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
   const double t_min = settings.min_dynamical_times * report.dynamical_time;
   const double t_max = settings.max_dynamical_times * report.dynamical_time;
   Observer observer;
-  observer.on_step = [&](Simulation& s, const StepRecord&) {
+  observer.on_step = [&](Simulation& s, const StepRecord& step) {
     if (impose) impose_internal_energy(s.gas(), settings);
     const Diagnostics d = s.diagnostics();
     report.kinetic_ratio = d.kinetic_energy / std::abs(d.potential_energy);
     report.converged = s.time() >= t_min && report.kinetic_ratio < settings.kinetic_ratio;
-    return report.converged ? Verdict::stop : Verdict::go_on;
+    report.time = s.time();
+    report.steps = step.step;
+    if (progress) progress(report);
+    return report.converged || step.step >= settings.max_steps ? Verdict::stop : Verdict::go_on;
   };
   // The drag takes energy out by design: no energy bound, but a state gone non-finite or a
   // collapsed step ends the relaxation.
-  drive(sim, {.end = t_max, .landing = Schedule::Landing::none},
-        {.max_energy_error = std::numeric_limits<double>::infinity()}, observer);
+  const DriveOutcome outcome =
+      drive(sim, {.end = t_max, .landing = Schedule::Landing::none},
+            {.max_energy_error = std::numeric_limits<double>::infinity()}, observer);
+  if (!outcome.stable())
+    report.failure = outcome.diagnosis;
+  else if (!report.converged)
+    report.failure = fmt::format(
+        "E_kin/|E_pot| = {:.2g} after {:.3g} dynamical times and {} steps (the bounds: {:g} "
+        "dynamical times, {} steps; it must fall below {:g})",
+        report.kinetic_ratio, sim.time() / report.dynamical_time, sim.steps(),
+        settings.max_dynamical_times, settings.max_steps, settings.kinetic_ratio);
   report.time = sim.time();
   report.steps = sim.steps();
 

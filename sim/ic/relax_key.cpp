@@ -137,10 +137,10 @@ void write(KeyWriter& w, const SphereSpec& s) {
 }
 // The profile is a function and cannot be written: relaxation_key refuses such bodies.
 void write(KeyWriter& w, const RelaxSettings& r) {
-  const auto& [kinetic_ratio, min_dynamical_times, max_dynamical_times, damping_dynamical_times,
-               internal_energy_profile] = r;
+  const auto& [kinetic_ratio, min_dynamical_times, max_dynamical_times, max_steps,
+               damping_dynamical_times, internal_energy_profile] = r;
   SPHLAB_KEY(kinetic_ratio), SPHLAB_KEY(min_dynamical_times), SPHLAB_KEY(max_dynamical_times),
-      SPHLAB_KEY(damping_dynamical_times);
+      SPHLAB_KEY(max_steps), SPHLAB_KEY(damping_dynamical_times);
 }
 
 #undef SPHLAB_KEY

@@ -21,6 +21,9 @@ namespace {
 // stream apart from the lattices' seed + k for any scene of fewer bodies than this.
 constexpr std::uint64_t turbulence_seed_offset = 1000;
 
+// A relaxation reports its progress this often (wall seconds), like a run.
+constexpr double relax_progress_seconds = 2;
+
 // Gravity softening: the scene's factor times the mean initial smoothing length (thesis §6.1:
 // "one generally set epsilon equal to the smoothing length h"). One length for every pair, fixed
 // for the run, so the potential energy is a fixed function of positions.
@@ -61,13 +64,28 @@ Particles relaxed_body(const Scene& scene, const BodySpec& spec, std::size_t ind
     }
   Particles body = ic::lattice_sphere(sphere);
   const Stopwatch clock;
-  const ic::RelaxReport report = ic::relax_body(body, physics, spec.radius, spec.relax_settings);
+  double last_line = 0;
+  const auto progress = [&](const ic::RelaxReport& r) {
+    if (clock.seconds() - last_line < relax_progress_seconds) return;
+    last_line = clock.seconds();
+    log(fmt::format("relaxing {}: {:.2f} of at most {:g} dynamical times, step {}, "
+                    "E_kin/|E_pot| = {:.2e} (to fall below {:g})",
+                    spec.name, r.time / r.dynamical_time,
+                    spec.relax_settings.max_dynamical_times, r.steps, r.kinetic_ratio,
+                    spec.relax_settings.kinetic_ratio));
+  };
+  const ic::RelaxReport report =
+      ic::relax_body(body, physics, spec.radius, spec.relax_settings, progress);
   const double wall = clock.seconds();
+  if (!report.converged)
+    throw UnstableSetup(fmt::format("{}: body '{}' ({} particles) did not settle into "
+                                    "equilibrium: {}",
+                                    scene.file.string(), spec.name, body.size(), report.failure));
   log(fmt::format("relaxed {} ({} particles): {:.1f} dynamical times, {} steps, "
-                  "E_kin/|E_pot| = {:.1e}{}, {:.1f} s",
+                  "E_kin/|E_pot| = {:.1e}, {:.1f} s",
                   spec.name, body.size(), report.time / report.dynamical_time, report.steps,
-                  report.kinetic_ratio, report.converged ? "" : " (not converged)", wall));
-  if (cached_body && report.converged && cache.store(*key, body))
+                  report.kinetic_ratio, wall));
+  if (cached_body && cache.store(*key, body))
     log(fmt::format("  cached as {}", cache.path_for(*key).string()));
   return body;
 }

@@ -11,6 +11,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_driver.cpp
     test_relax_key.cpp
     test_sink_formation.cpp
+    test_relax.cpp
     test_gravity.cpp
     test_initial_conditions.cpp
     test_scene.cpp

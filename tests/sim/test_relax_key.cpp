@@ -79,6 +79,7 @@ TEST(RelaxationKey, EveryInputOfTheRelaxationChangesTheKey) {
       {"kinetic ratio", [](Inputs& i) { i.relax.kinetic_ratio = 1e-5; }},
       {"min times", [](Inputs& i) { i.relax.min_dynamical_times = 4; }},
       {"max times", [](Inputs& i) { i.relax.max_dynamical_times = 40; }},
+      {"max steps", [](Inputs& i) { i.relax.max_steps = 10; }},
       {"damping times", [](Inputs& i) { i.relax.damping_dynamical_times = 2; }},
   };
   std::set<std::string> keys{key_of(base)};
