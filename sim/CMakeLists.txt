@@ -47,6 +47,7 @@ add_library(sphlab_sim STATIC
   scene/units.cpp
   scene/toml_reader.cpp
   scene/scene.cpp
+  scene/physical_limits.cpp
   scene/build.cpp
 )
 target_include_directories(sphlab_sim PUBLIC ${PROJECT_SOURCE_DIR})

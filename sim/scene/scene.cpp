@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/analytic/lane_emden.hpp"
+#include "sim/scene/physical_limits.hpp"
 #include "sim/scene/toml_reader.hpp"
 
 namespace sphlab {
@@ -448,6 +449,7 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   read_render(top.table("render"), s);
 
   top.finish();
+  check_physical_limits(s);
   return s;
 }
 

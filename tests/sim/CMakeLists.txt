@@ -12,6 +12,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_relax_key.cpp
     test_sink_formation.cpp
     test_relax.cpp
+    test_physical_limits.cpp
     test_gravity.cpp
     test_initial_conditions.cpp
     test_scene.cpp

@@ -1,0 +1,51 @@
+// Scenes asking for what the arithmetic or the physics cannot hold are refused up front
+// (sim/scene/physical_limits.hpp), naming the key: each case once crashed or hung a run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "sim/scene/scene.hpp"
+#include "sim/scene/scene_error.hpp"
+
+namespace sphlab {
+namespace {
+
+const std::filesystem::path scenes = std::filesystem::path(SPHLAB_SOURCE_DIR) / "scenes";
+
+// The message of the SceneError that loading the Roche scene with `override` throws.
+std::string refusal(const std::string& override) {
+  try {
+    load_scene(scenes / "roche.toml", {override});
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "(accepted)";
+}
+
+TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"bodies.moon.radius=1e100", "bodies.moon.radius"},     // R^3 overflowed the lattice
+      {"bodies.moon.radius=1e308", "bodies.moon.radius"},
+      {"bodies.moon.mass=1e308", "bodies.moon.mass"},         // relaxation never ended
+      {"physics.viscosity.alpha=1e308", "physics.viscosity.alpha"},
+      {"time.end=1e308", "time.end"},                         // infinite after conversion
+      {"bodies.moon.velocity=[1e9, 0, 0]", "bodies.moon.velocity"},
+      {"bodies.moon.radius=1e7", "physics.sph.h_max"},        // no neighbours within h_max
+  };
+  for (const auto& [override, key] : cases) {
+    const std::string message = refusal(override);
+    EXPECT_NE(message.find(key), std::string::npos) << override << ": " << message;
+    EXPECT_NE(message.find("roche.toml"), std::string::npos) << message;
+  }
+}
+
+TEST(PhysicalLimits, EveryShippedSceneIsWithinThem) {
+  for (const auto& entry : std::filesystem::directory_iterator(scenes)) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(load_scene(entry.path(), {})) << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace sphlab
