@@ -62,5 +62,19 @@ TEST(Relaxation, ReportsProgressAndItsTimeStaysWithinTheBound) {
   EXPECT_FALSE(report.failure.empty());
 }
 
+TEST(Relaxation, ACollapsingTimeStepEndsItWithTheDiagnosis) {
+  // At Courant number 1 the damped proto-Earth's steps collapse (this once spun for minutes).
+  const Scene scene = load_scene(std::filesystem::path(SPHLAB_SOURCE_DIR) / "scenes/giant_impact.toml",
+                                 {"resolution.particles=1500", "cache_relaxed_bodies=false",
+                                  "integrator.courant=1"});
+  try {
+    build_initial_state(scene, [](const std::string&) {});
+    FAIL() << "a relaxation whose step collapsed was accepted";
+  } catch (const UnstableSetup& error) {
+    EXPECT_NE(std::string(error.what()).find("time step collapsed"), std::string::npos)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace sphlab
