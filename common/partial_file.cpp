@@ -18,6 +18,8 @@ std::string errno_message() { return std::error_code(errno, std::generic_categor
 std::filesystem::path partial_path_for(const std::filesystem::path& destination) {
   std::string name(".");
   name += destination.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
   name += ".partial";
   return destination.parent_path() / name;
 }
@@ -55,9 +57,17 @@ PartialTextFile::~PartialTextFile() {
 
 void PartialTextFile::commit() {
   if (file_ == nullptr) return;
-  const bool ok = std::fclose(file_) == 0;
+  // A write that failed on the way (a full disk) sets the stream's error flag and may leave
+  // nothing for the close to fail on, so the flag is checked as well.
+  const bool failed_before = std::ferror(file_) != 0;
+  const bool written =
+      !failed_before && std::fflush(file_) == 0 && ::fsync(fileno(file_)) == 0;
+  std::string why = failed_before ? "an earlier write failed" : written ? "" : errno_message();
+  const bool closed = std::fclose(file_) == 0;
+  if (!closed && why.empty()) why = errno_message();
   file_ = nullptr;
-  if (!ok) throw std::runtime_error("cannot finish writing " + partial_.path().string());
+  if (!written || !closed)
+    throw std::runtime_error("cannot write " + partial_.destination().string() + ": " + why);
   partial_.publish();
 }
 

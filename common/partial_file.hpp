@@ -8,7 +8,9 @@
 
 namespace sphlab {
 
-// `dir/name` → `dir/.name.partial` (hidden, and ignored by the repository's .gitignore).
+// `dir/name` → `dir/.name.<pid>.partial`: hidden, ignored by the repository's .gitignore, and
+// this process's own, so that two processes writing the same destination (two runs sharing a
+// relax cache, say) never write into each other's temporary; the last rename wins whole.
 std::filesystem::path partial_path_for(const std::filesystem::path& destination);
 
 // Owns the partial file for one destination: removes it when destroyed unless published.
@@ -43,7 +45,8 @@ class PartialTextFile {
   PartialTextFile& operator=(const PartialTextFile&) = delete;
 
   std::FILE* get() const { return file_; }
-  // Throws std::runtime_error naming the file if it cannot be finished.
+  // Flushes the file to the disk and renames it; throws std::runtime_error naming the file and
+  // the reason if any write failed (a full disk), and the partial file is then removed.
   void commit();
 
  private:

@@ -7,8 +7,8 @@
 
 namespace sphlab::render {
 
-// Writes `.<name>.partial` beside `path` and renames it onto `path` once complete, so `path`
-// is either absent, its old contents, or the whole new picture. Throws std::runtime_error
+// Writes `.<name>.<pid>.partial` beside `path` and renames it onto `path` once complete, so
+// `path` is either absent, its old contents, or the whole new picture. Throws std::runtime_error
 // naming the path on any failure (and removes the partial file).
 void write_png(const std::filesystem::path& path, const Image& image);
 

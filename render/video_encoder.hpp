@@ -26,9 +26,10 @@ struct VideoSettings {
 // software play: H.264 High profile with a level chosen for the size and rate, yuv420p with
 // BT.709 limited-range colour, tagged as such, and the index (moov) at the front of the file.
 //
-// The movie is written to `.<name>.partial` beside `output` and renamed in finish(); destroying
-// the encoder without finish() deletes the partial file. Errors throw std::runtime_error naming
-// the file and libav's message. Not thread-safe: use from one thread at a time.
+// The movie is written to `.<name>.<pid>.partial` beside `output` and renamed in finish();
+// destroying the encoder without finish() deletes the partial file. Errors throw
+// std::runtime_error naming the file and libav's message. Not thread-safe: use from one thread
+// at a time.
 class VideoEncoder {
  public:
   // Throws std::invalid_argument for odd or non-positive sizes or a non-positive fps.

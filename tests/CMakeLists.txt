@@ -25,6 +25,7 @@ function(sphlab_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(validate)

@@ -27,9 +27,9 @@ struct ReportOutcome {
 };
 
 // Writes report.json, junit.xml and report.html into `folder` (created if needed), each through a
-// hidden ".NAME.partial" file renamed when complete. The earlier report is read before anything is
-// written, so it may be the folder's own report.json. Throws std::runtime_error only when a file
-// cannot be written.
+// hidden ".NAME.<pid>.partial" file renamed when complete. The earlier report is read before
+// anything is written, so it may be the folder's own report.json. Throws std::runtime_error only
+// when a file cannot be written.
 ReportOutcome write_report(const Report& report, const std::filesystem::path& folder,
                            const ReportOptions& options = {});
 
