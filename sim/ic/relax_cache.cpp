@@ -1,9 +1,13 @@
 #include "sim/ic/relax_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -30,15 +34,62 @@ void write_array(std::ostream& out, const std::vector<T>& v, std::uint64_t& chec
   checksum = fnv1a(v.data(), bytes, checksum);
 }
 
+// One cache entry opened for reading. Only a regular file is read: a FIFO or a device in an
+// entry's place would block the run or never end, so the file is opened without blocking and
+// anything else is treated as absent.
+class EntryReader {
+ public:
+  explicit EntryReader(const std::filesystem::path& path)
+      : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)) {
+    struct stat info {};
+    if (fd_ < 0 || ::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode)) return;
+    size_ = static_cast<std::uint64_t>(info.st_size);
+    open_ = true;
+  }
+  ~EntryReader() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  EntryReader(const EntryReader&) = delete;
+  EntryReader& operator=(const EntryReader&) = delete;
+
+  bool is_open() const { return open_; }
+  std::uint64_t left() const { return size_ - offset_; }
+
+  // Reads exactly `bytes`, or fails (a short file, a read error).
+  bool read(void* into, std::size_t bytes) {
+    auto* at = static_cast<char*>(into);
+    while (bytes > 0) {
+      const ssize_t got = ::read(fd_, at, bytes);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) return false;
+      at += got;
+      bytes -= static_cast<std::size_t>(got);
+      offset_ += static_cast<std::uint64_t>(got);
+    }
+    return true;
+  }
+  template <class T>
+  bool read_value(T& value) {
+    return read(&value, sizeof value);
+  }
+
+ private:
+  int fd_;
+  bool open_ = false;
+  std::uint64_t size_ = 0, offset_ = 0;
+};
+
 template <class T>
-bool read_array(std::ifstream& in, std::vector<T>& v, std::size_t n, std::uint64_t& checksum) {
+bool read_array(EntryReader& in, std::vector<T>& v, std::size_t n, std::uint64_t& checksum) {
   v.resize(n);
   const auto bytes = n * sizeof(T);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(bytes));
-  if (!in) return false;
+  if (!in.read(v.data(), bytes)) return false;
   checksum = fnv1a(v.data(), bytes, checksum);
   return true;
 }
+
+// What an entry holds per particle: position (3), mass, smoothing length, internal energy.
+constexpr std::uint64_t bytes_per_particle = 6 * sizeof(double);
 
 }  // namespace
 
@@ -49,7 +100,9 @@ std::string exact(double value) {
 }
 
 std::filesystem::path RelaxCache::default_folder() {
-  if (const char* explicit_folder = std::getenv("SPHLAB_CACHE")) return explicit_folder;
+  // An empty variable is unset, as for XDG_CACHE_HOME: taken as a folder, it would be the
+  // current one, and the cache would fill whatever folder a run starts in.
+  if (const char* chosen = std::getenv("SPHLAB_CACHE"); chosen && *chosen) return chosen;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
     return std::filesystem::path(xdg) / "sphlab";
   if (const char* home = std::getenv("HOME"); home && *home)
@@ -67,17 +120,22 @@ std::filesystem::path RelaxCache::path_for(const std::string& key) const {
 }
 
 std::optional<Particles> RelaxCache::load(const std::string& key) const {
-  std::ifstream in(path_for(key), std::ios::binary);
-  if (!in) return std::nullopt;
+  EntryReader in(path_for(key));
+  if (!in.is_open()) return std::nullopt;
   char header[sizeof magic] = {};
-  in.read(header, sizeof magic);
   std::uint64_t key_size = 0, count = 0;
-  in.read(reinterpret_cast<char*>(&key_size), sizeof key_size);
-  if (!in || std::memcmp(header, magic, sizeof magic) != 0 || key_size != key.size()) return std::nullopt;
+  if (!in.read(header, sizeof magic) || std::memcmp(header, magic, sizeof magic) != 0 ||
+      !in.read_value(key_size) || key_size != key.size())
+    return std::nullopt;
   std::string stored(key_size, '\0');
-  in.read(stored.data(), static_cast<std::streamsize>(key_size));
-  in.read(reinterpret_cast<char*>(&count), sizeof count);
-  if (!in || stored != key || count > (std::uint64_t{1} << 32)) return std::nullopt;
+  if (!in.read(stored.data(), key_size) || stored != key || !in.read_value(count))
+    return std::nullopt;
+  // The count must be what the rest of the file holds (the arrays and the checksum), checked
+  // before anything is allocated: a damaged count would otherwise ask for gigabytes.
+  constexpr std::uint64_t checksum_bytes = sizeof(std::uint64_t);
+  if (in.left() < checksum_bytes) return std::nullopt;
+  const std::uint64_t arrays = in.left() - checksum_bytes;
+  if (arrays % bytes_per_particle != 0 || count != arrays / bytes_per_particle) return std::nullopt;
   Particles body;
   std::uint64_t checksum = fnv1a(key.data(), key.size());
   std::vector<double> position;
@@ -87,8 +145,8 @@ std::optional<Particles> RelaxCache::load(const std::string& key) const {
       !read_array(in, body.internal_energy, count, checksum))
     return std::nullopt;
   std::uint64_t stored_checksum = 0;
-  in.read(reinterpret_cast<char*>(&stored_checksum), sizeof stored_checksum);
-  if (!in || stored_checksum != checksum || in.peek() != std::char_traits<char>::eof()) return std::nullopt;
+  if (!in.read_value(stored_checksum) || stored_checksum != checksum || in.left() != 0)
+    return std::nullopt;
   const std::vector<double> mass = body.mass, h = body.smoothing_length, u = body.internal_energy;
   body.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

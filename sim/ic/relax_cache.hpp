@@ -12,10 +12,12 @@ namespace sphlab::ic {
 // that lists every parameter the relaxation depends on (written exactly, as hexadecimal
 // floats); the file name is a hash of the key and the file holds the key itself, a count and
 // the arrays, then a checksum. Anything that does not match (another key, a short or corrupt
-// file, another format) is reported as absent, so the body is rebuilt, never trusted.
+// file, a count the file's length does not hold, another format, something other than a regular
+// file) is reported as absent, so the body is rebuilt, never trusted.
 class RelaxCache {
  public:
-  // The folder: $SPHLAB_CACHE, else $XDG_CACHE_HOME/sphlab, else ~/.cache/sphlab.
+  // The folder: $SPHLAB_CACHE, else $XDG_CACHE_HOME/sphlab, else ~/.cache/sphlab (a variable
+  // set to the empty string counts as unset).
   static std::filesystem::path default_folder();
   explicit RelaxCache(std::filesystem::path folder = default_folder());
 

@@ -1,9 +1,17 @@
 // Initial-condition builders: collision course, relaxed bodies and their cache, cloud motions.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <optional>
 
 #include "sim/analytic/lane_emden.hpp"
 #include "sim/ic/cloud.hpp"
@@ -152,6 +160,92 @@ TEST(RelaxCache, RoundTripsAndRejectsWhatDoesNotMatch) {
   std::filesystem::resize_file(cache.path_for(key), 100);  // truncated
   EXPECT_FALSE(cache.load(key));
   std::filesystem::remove_all(folder);
+}
+
+// A cache folder with one stored 300-particle entry, removed afterwards.
+class RelaxCacheEntry : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::filesystem::remove_all(folder_);
+    SphereSpec spec;
+    spec.particles = 300;
+    ASSERT_TRUE(cache_.store(key_, lattice_sphere(spec)));
+    ASSERT_TRUE(cache_.load(key_));
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+
+  // Overwrites the entry's particle count (it follows the magic text, the key's length and the
+  // key) with `count`, the rest of the file unchanged.
+  void damage_count(std::uint64_t count) const {
+    std::fstream file(cache_.path_for(key_), std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(sizeof "SPHLAB-RELAXED-BODY-1" + 8 + key_.size()));
+    file.write(reinterpret_cast<const char*>(&count), sizeof count);
+    ASSERT_TRUE(file.good());
+  }
+
+  const std::filesystem::path folder_ = std::filesystem::temp_directory_path() /
+                                        ("sphlab_cache_entry_test_" + std::to_string(::getpid()));
+  const RelaxCache cache_{folder_};
+  const std::string key_ = "entry key " + exact(0.25);
+};
+
+TEST_F(RelaxCacheEntry, DamagedCountIsAbsentBeforeAnythingIsAllocated) {
+  // 2^32 particles would ask for 96 GiB of positions (std::bad_alloc), 2^28 for 6 GiB: the file's
+  // length (300 particles) refutes both before any array is sized. One more or one fewer than
+  // stored is refuted the same way.
+  for (const std::uint64_t count : {std::uint64_t{1} << 32, std::uint64_t{1} << 28,
+                                    std::uint64_t{301}, std::uint64_t{299}, ~std::uint64_t{0}}) {
+    damage_count(count);
+    std::optional<Particles> loaded;
+    EXPECT_NO_THROW(loaded = cache_.load(key_)) << count;
+    EXPECT_FALSE(loaded) << count;
+  }
+  damage_count(300);
+  EXPECT_TRUE(cache_.load(key_)) << "the count restored, the entry is whole again";
+}
+
+TEST_F(RelaxCacheEntry, FifoInAnEntrysPlaceIsAbsentAtOnce) {
+  const std::filesystem::path path = cache_.path_for(key_);
+  std::filesystem::remove(path);
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  auto loading = std::async(std::launch::async, [&] { return cache_.load(key_); });
+  // Opening a FIFO for reading waits for a writer; a loader that does that never returns.
+  if (loading.wait_for(std::chrono::seconds(10)) == std::future_status::timeout) {
+    ADD_FAILURE() << "load() blocked on a FIFO";
+    const int writer = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);  // releases the reader
+    if (writer >= 0) ::close(writer);
+  }
+  EXPECT_FALSE(loading.get());
+  std::filesystem::remove(path);
+  SphereSpec spec;
+  spec.particles = 300;
+  EXPECT_TRUE(cache_.store(key_, lattice_sphere(spec))) << "rebuilt in its place";
+  EXPECT_TRUE(std::filesystem::is_regular_file(path));
+}
+
+TEST_F(RelaxCacheEntry, FolderInAnEntrysPlaceIsAbsent) {
+  const std::filesystem::path path = cache_.path_for(key_);
+  std::filesystem::remove(path);
+  std::filesystem::create_directory(path);
+  EXPECT_FALSE(cache_.load(key_));
+}
+
+TEST(RelaxCache, EmptyCacheVariableMeansTheDefaultFolder) {
+  // The environment as it was, restored at the end.
+  const auto saved = [](const char* name) -> std::optional<std::string> {
+    const char* value = std::getenv(name);
+    return value ? std::optional<std::string>(value) : std::nullopt;
+  };
+  const std::optional<std::string> cache = saved("SPHLAB_CACHE"), xdg = saved("XDG_CACHE_HOME");
+  ::setenv("XDG_CACHE_HOME", "/xdg/cache", 1);
+  ::setenv("SPHLAB_CACHE", "", 1);
+  EXPECT_EQ(RelaxCache::default_folder(), std::filesystem::path("/xdg/cache/sphlab"))
+      << "an empty SPHLAB_CACHE is the current folder if taken literally";
+  ::setenv("SPHLAB_CACHE", "/chosen", 1);
+  EXPECT_EQ(RelaxCache::default_folder(), std::filesystem::path("/chosen"));
+  for (const auto& [name, value] :
+       {std::pair{"SPHLAB_CACHE", cache}, std::pair{"XDG_CACHE_HOME", xdg}})
+    value ? ::setenv(name, value->c_str(), 1) : ::unsetenv(name);
 }
 
 }  // namespace
