@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/text.hpp"
 #include "validate/cases/registry.hpp"
+#include "validate/report/json_io.hpp"
 #include "validate/report/write_report.hpp"
 
 namespace sphlab::app {
@@ -40,13 +42,20 @@ int validate_command(const ValidateOptions& options) {
   const std::vector<std::string> known = validation::case_names();
   for (const std::string& name : options.only)
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      fmt::print(stderr, "sphlab validate: no case named '{}'; the cases are: {}\n", name,
+      fmt::print(stderr, "sphlab validate: --only: no case named '{}'; the cases are: {}\n",
+                 elide(name),
                  fmt::join(known, ", "));
       return 2;
     }
-  if (!options.compare.empty() && !std::filesystem::is_regular_file(options.compare)) {
-    fmt::print(stderr, "sphlab validate: --compare: no report at {}\n", options.compare.string());
-    return 2;
+  // The earlier report is checked before any case runs: a file that cannot be compared with is
+  // bad input, better refused now than after the whole validation.
+  if (!options.compare.empty()) {
+    try {
+      report::read_report(options.compare);
+    } catch (const std::runtime_error& error) {
+      fmt::print(stderr, "sphlab validate: --compare: {}\n", error.what());
+      return 2;
+    }
   }
 
   if (options.adapt_threads) omp_set_dynamic(1);

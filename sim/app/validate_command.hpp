@@ -19,7 +19,8 @@ struct ValidateOptions {
 
 // `sphlab validate`: runs the validation cases (validate/cases/registry.hpp) with a progress
 // line per case and writes DIR/report.json, junit.xml and report.html. Exit 0 when every check
-// passed, 1 when one failed, 2 on bad input (an unknown case name, an unreadable --compare file).
+// passed, 1 when one failed, 2 on bad input (an unknown case name, a --compare file that is not a
+// report of this format and version: checked before any case runs).
 int validate_command(const ValidateOptions& options);
 
 }  // namespace sphlab::app

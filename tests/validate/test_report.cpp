@@ -2,17 +2,21 @@
 // in every format, the HTML holds every check and its charts, comparisons flag regressions only.
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "validate/report/charts.hpp"
 #include "validate/report/compare.hpp"
@@ -185,6 +189,92 @@ TEST(ReportJson, RejectsWhatIsNotAReport) {
   EXPECT_THROW(report_from_json("{\"cases\": []}"), std::runtime_error);
   EXPECT_THROW(report_from_json("not json"), std::runtime_error);
   EXPECT_THROW(read_report("/nonexistent/report.json"), std::runtime_error);
+}
+
+// The message report_from_json refuses `document` with, or "" when it reads it.
+std::string refusal(const json& document) {
+  try {
+    report_from_json(document.dump());
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ReportJson, RefusesAnotherSchemaOrVersionNamingWhere) {
+  const json good = json::parse(report_json(sample_report()));
+  ASSERT_EQ(refusal(good), "");
+  // Each damage, and what the message must name: where, and what was found there. Without these
+  // checks each was read as a report with nothing to compare, "0 metric(s) worse".
+  const std::vector<std::pair<std::function<void(json&)>, std::vector<std::string>>> damages = {
+      {[](json& d) { d.erase("cases"); }, {"cases", "expected an array", "missing"}},
+      {[](json& d) { d["cases"] = json::object(); }, {"cases", "an object"}},
+      {[](json& d) { d["cases"][0] = "a case"; }, {"cases[0]", "expected an object"}},
+      {[](json& d) { d["version"] = 99; }, {"version", "expected 1", "got 99"}},
+      {[](json& d) { d["version"] = "1"; }, {"version", "the string \"1\""}},
+      {[](json& d) { d.erase("version"); }, {"version", "missing"}},
+      {[](json& d) { d["cases"][0]["checks"][0]["value"] = "0.004"; },
+       {"cases[0].checks[0].value", "expected a number", "the string \"0.004\""}},
+      {[](json& d) { d["cases"][0]["checks"][0]["value"] = nullptr; },  // a passed check
+       {"cases[0].checks[0].value", "expected a number, got null"}},
+      {[](json& d) { d["cases"][0]["checks"][0].erase("value"); },
+       {"cases[0].checks[0].value", "missing"}},
+      {[](json& d) { d["cases"][0]["checks"][0]["comparison"] = "about"; },
+       {"cases[0].checks[0].comparison", "\"about\""}},
+      {[](json& d) { d["cases"][0]["checks"][0]["passed"] = "yes"; },
+       {"cases[0].checks[0].passed", "true or false"}},
+      {[](json& d) { d["cases"][0]["checks"][2]["passed"] = true; },  // not run, yet passed
+       {"cases[0].checks[2].passed", "not run"}},
+      {[](json& d) { d["cases"][1]["checks"][0].erase("name"); }, {"cases[1].checks[0].name"}},
+      {[](json& d) { d["cases"][0]["checks"] = 5; }, {"cases[0].checks", "got 5"}},
+      {[](json& d) { d["cases"][0]["checks"][1]["plot_data"][0]["y"][1] = "NaN"; },
+       {"cases[0].checks[1].plot_data[0].y[1]"}},
+      {[](json& d) { d["cases"][0]["checks"][0]["metric"] = std::string(1'000'000, 'm'); }, {}},
+  };
+  for (const auto& [damage, mentions] : damages) {
+    json document = good;
+    damage(document);
+    const std::string message = refusal(document);
+    if (mentions.empty()) {  // a long text is a text: read, not refused
+      EXPECT_EQ(message, "");
+      continue;
+    }
+    EXPECT_FALSE(message.empty()) << "read as a report: " << document.dump().substr(0, 300);
+    for (const std::string& text : mentions)
+      EXPECT_NE(message.find(text), std::string::npos) << "'" << text << "' not in: " << message;
+  }
+  json long_value = good;
+  long_value["cases"][0]["checks"][0]["value"] = std::string(1'000'000, '7');
+  EXPECT_LT(refusal(long_value).size(), 200u) << "the value is cut short in the message";
+}
+
+TEST(ReportJson, ReadsNullWhereTheWriterPutsIt) {
+  // A check not run (value and tolerance null) and one whose result was not a number (value null,
+  // failed) are what the writer writes; both read back as NaN.
+  Report report = sample_report();
+  report.cases[1].checks.push_back(judged("diverged", std::nan(""), Comparison::at_most, 0.1));
+  ASSERT_FALSE(report.cases[1].checks.back().passed);
+  const Report back = report_from_json(report_json(report));
+  EXPECT_TRUE(std::isnan(back.cases[1].checks.back().value));
+  EXPECT_FALSE(back.cases[0].checks[2].run);
+  EXPECT_TRUE(std::isnan(back.cases[0].checks[2].value));
+}
+
+TEST(ReportJson, ReadsOnlyARegularFile) {
+  const ScratchFolder folder;
+  EXPECT_THROW(read_report(folder.path()), std::runtime_error);
+  const fs::path fifo = folder.path() / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(read_report(fifo), std::runtime_error) << "refused without waiting for a writer";
+  const fs::path empty = folder.path() / "empty.json";
+  std::ofstream(empty).close();
+  try {
+    read_report(empty);
+    ADD_FAILURE() << "an empty file read as a report";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("empty"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(empty.string()), std::string::npos) << error.what();
+  }
 }
 
 bool have_python() {
