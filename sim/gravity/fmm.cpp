@@ -538,6 +538,10 @@ GravityStats fmm_gravity(const tree::Octree& tree, std::span<const CellMoments> 
            nodes[v.first].count() + nodes[v.second].count();
   });
 
+  // Each thread sums its pairs into its own accumulator and the accumulators are added in
+  // thread order; a static assignment of the (big-first) pairs to threads makes those sums,
+  // and so the forces, the same in every run at a given thread count. A dynamic schedule
+  // balances slightly better but adds each cell's terms in whatever order threads finish.
   std::vector<Accumulator>& partial = buffers.partial;
   if (static_cast<int>(partial.size()) < omp_get_max_threads()) partial.resize(omp_get_max_threads());
   int threads = 1;
@@ -548,7 +552,7 @@ GravityStats fmm_gravity(const tree::Octree& tree, std::span<const CellMoments> 
     threads = omp_get_num_threads();
     Accumulator& acc = partial[omp_get_thread_num()];
     acc.reset(nodes.size(), n);
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static, 1)
     for (std::ptrdiff_t w = 0; w < work_count; ++w) {
       const auto [a, b] = work[w];
       if (a == b)

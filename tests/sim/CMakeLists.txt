@@ -26,8 +26,11 @@ sphlab_test(test_sim_validation LABEL validation
     test_conservation.cpp
     test_kepler.cpp
     test_scene_gravity.cpp
+    test_determinism.cpp
   LIBS sphlab_sim)
-target_compile_definitions(test_sim_validation PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_sim_validation PRIVATE
+  SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_sim_validation sphlab)
 
 # What the program hands the renderer of a simulation (sim/app/frame_view).
 sphlab_test(test_frame_view LABEL unit
