@@ -7,17 +7,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/text.hpp"
+
 namespace sphlab {
 
 namespace {
 
+// A value, key or --set the user gave, as a message repeats it: cut to a readable length.
+std::string shown(std::string_view text) { return elide(text, 100); }
+
 std::string describe_node(const toml::node& node) {
-  std::ostringstream out;
   if (node.is_table()) return "a table";
-  if (node.is_string()) out << "the string ";
-  if (node.is_array()) out << "the array ";
-  node.visit([&](auto&& value) { out << value; });
-  return out.str();
+  std::ostringstream value;
+  node.visit([&](auto&& v) { value << v; });
+  return std::string(node.is_string() ? "the string " : node.is_array() ? "the array " : "") +
+         shown(value.str());
 }
 
 std::string join(const std::set<std::string, std::less<>>& names) {
@@ -57,13 +61,14 @@ void TableReader::fail(std::string_view key, const std::string& problem) const {
   // Name the --set that put the value there, if one did.
   for (const auto& assignment : source_->overrides)
     if (assignment.substr(0, assignment.find('=')) == full)
-      throw SceneError(fmt::format("{}: --set {}: {}: {}", source_->file.string(), assignment,
-                                   full, problem));
+      throw SceneError(fmt::format("{}: --set {}: {}: {}", source_->file.string(),
+                                   shown(assignment), shown(full), problem));
   std::string where;
   if (table_ != nullptr)
     if (const toml::node* node = table_->get(key); node && node->source().begin.line > 0)
       where = fmt::format(":{}", node->source().begin.line);
-  throw SceneError(fmt::format("{}{}: {}: {}", source_->file.string(), where, full, problem));
+  throw SceneError(
+      fmt::format("{}{}: {}: {}", source_->file.string(), where, shown(full), problem));
 }
 
 bool TableReader::has(std::string_view key) const {
@@ -125,7 +130,7 @@ std::size_t TableReader::choice_index(std::string_view key, std::string fallback
   if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
   std::string options;
   for (const auto& option : names) options += (options.empty() ? "\"" : ", \"") + std::string(option) + "\"";
-  fail(key, fmt::format("expected one of {}, got \"{}\"", options, value));
+  fail(key, fmt::format("expected one of {}, got \"{}\"", options, shown(value)));
 }
 
 std::string TableReader::choice(std::string_view key, std::string fallback,
@@ -193,12 +198,12 @@ void TableReader::finish() const {
       const std::string set_key = assignment.substr(0, assignment.find('='));
       if (set_key == full || set_key.starts_with(full + "."))
         throw SceneError(fmt::format("{}: --set {}: unknown key '{}' (known keys {}: {})",
-                                     source_->file.string(), assignment, set_key,
+                                     source_->file.string(), shown(assignment), shown(set_key),
                                      path_.empty() ? "at the top level" : "in [" + path_ + "]",
                                      known));
     }
     throw SceneError(fmt::format("{}:{}: unknown key '{}' (known keys {}: {})",
-                                 source_->file.string(), node.source().begin.line, full,
+                                 source_->file.string(), node.source().begin.line, shown(full),
                                  path_.empty() ? "at the top level" : "in [" + path_ + "]",
                                  known));
   }
@@ -221,7 +226,8 @@ void apply_override(toml::table& root, const std::string& assignment,
                     const std::filesystem::path& file) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0)
-    throw SceneError(fmt::format("{}: --set {}: expected key.path=value", file.string(), assignment));
+    throw SceneError(
+        fmt::format("{}: --set {}: expected key.path=value", file.string(), shown(assignment)));
   const std::string path = assignment.substr(0, equals);
   const std::string text = assignment.substr(equals + 1);
 
@@ -232,13 +238,14 @@ void apply_override(toml::table& root, const std::string& assignment,
     toml::node* next = table->get(part);
     if (next == nullptr) next = &table->insert_or_assign(part, toml::table{}).first->second;
     if (!next->is_table())
-      throw SceneError(fmt::format("{}: --set {}: '{}' is not a table", file.string(), assignment,
-                                   path.substr(0, dot)));
+      throw SceneError(fmt::format("{}: --set {}: '{}' is not a table", file.string(),
+                                   shown(assignment), shown(path.substr(0, dot))));
     table = next->as_table();
   }
   const std::string leaf = path.substr(start);
   if (leaf.empty())
-    throw SceneError(fmt::format("{}: --set {}: expected key.path=value", file.string(), assignment));
+    throw SceneError(
+        fmt::format("{}: --set {}: expected key.path=value", file.string(), shown(assignment)));
   try {
     toml::table parsed = toml::parse("value = " + text);
     parsed.get("value")->visit([&](auto&& value) { table->insert_or_assign(leaf, value); });

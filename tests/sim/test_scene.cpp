@@ -143,6 +143,18 @@ TEST_F(BadScene, UnknownRenderAndCameraChoicesAreRefusedNamingTheAllowedOnes) {
                  {"camera.mode", R"("fixed", "orbit", "follow")", "spin"});
 }
 
+TEST_F(BadScene, LongValuesAreCutShortInTheMessage) {
+  // A value of any length is repeated only as far as it helps to recognise it: the line still
+  // names the file, the key and what was expected.
+  const std::string huge(1'000'000, 'x');
+  expect_refused(scene_with(R"(mass = 7.342e22)", "mass = \"" + huge + "\""), "",
+                 {"edited.toml", "bodies.moon.mass", "expected a number > 0", "xxx... (1000002 bytes)"});
+  EXPECT_LT(message_.size(), 400u) << message_.substr(0, 400);
+  expect_refused(roche_scene, "--set render.colour_map=" + std::string(100'000, 'j'),
+                 {"--set render.colour_map=jjj", "render.colour_map", "\"hot\", \"viridis\""});
+  EXPECT_LT(message_.size(), 600u) << message_.substr(0, 600);
+}
+
 TEST_F(BadScene, BeemanOnBlockStepsIsRefused) {
   // Beeman's corrector (eq. 60) needs every particle's previous step; on a block time-line the
   // particles step at different times, so the combination would be wrong, and is refused.
