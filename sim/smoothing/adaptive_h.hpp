@@ -27,25 +27,26 @@ inline double updated_smoothing_length(double h, double neighbours, const Settin
 
 struct Change {
   double mean = 0;  // mean |dh| / h over the particles
-  double max = 0;
 };
 
 // Applies eq. (49) to every particle, or every active one; returns how much h changed.
 inline Change adapt_smoothing_lengths(Particles& p, const Settings& s,
                                       const ActiveSet* active = nullptr) {
-  double sum = 0, largest = 0;
   const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
-#pragma omp parallel for schedule(static) reduction(+ : sum) reduction(max : largest) if (n > parallel_threshold)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const std::size_t i = particle_at(active, k);
-    const double h = p.smoothing_length[i];
-    const double updated = updated_smoothing_length(h, p.neighbour_count[i], s);
-    const double change = std::abs(updated - h) / h;
-    sum += change;
-    largest = std::max(largest, change);
-    p.smoothing_length[i] = updated;
-  }
-  return {n > 0 ? sum / static_cast<double>(n) : 0.0, largest};
+  // The mean decides when the initial relaxation stops: summed in an order fixed by the thread
+  // count, so that runs repeat.
+  const double sum = ordered_sum<double>(
+      n, 0.0,
+      [&](std::ptrdiff_t k) {
+        const std::size_t i = particle_at(active, k);
+        const double h = p.smoothing_length[i];
+        const double updated = updated_smoothing_length(h, p.neighbour_count[i], s);
+        const double change = std::abs(updated - h) / h;
+        p.smoothing_length[i] = updated;
+        return change;
+      },
+      n > parallel_threshold);
+  return {n > 0 ? sum / static_cast<double>(n) : 0.0};
 }
 
 }  // namespace sphlab::smoothing
