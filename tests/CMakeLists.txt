@@ -26,6 +26,7 @@ function(sphlab_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(app)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(validate)

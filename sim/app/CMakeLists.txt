@@ -3,6 +3,11 @@
 add_library(sphlab_frame_views STATIC frame_view.cpp)
 target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render)
 
+# What a run checks and holds before it starts (thread and memory limits, its locked output
+# folder), as a library of its own so that tests can exercise it without running the program.
+add_library(sphlab_run_support STATIC run_folder.cpp run_limits.cpp)
+target_link_libraries(sphlab_run_support PUBLIC sphlab_common PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
+
 # The sphlab program: the command line on top of the sim, render and validate libraries.
 add_executable(sphlab
   main.cpp
@@ -16,5 +21,5 @@ add_executable(sphlab
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render sphlab_validation CLI11::CLI11 fmt::fmt)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sphlab PRIVATE sphlab_frame_views)
+target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support)
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,9 +8,11 @@
 
 #include <unistd.h>
 
+#include "common/text.hpp"
 #include "render/allocator_tuning.hpp"
 #include "sim/app/bench_command.hpp"
 #include "sim/app/run_command.hpp"
+#include "sim/app/run_limits.hpp"
 #include "sim/app/validate_command.hpp"
 
 namespace {
@@ -33,18 +35,31 @@ int main(int argc, char** argv) {
   sphlab::render::tune_allocator_for_rendering();
 
   CLI::App app{"sphlab: smoothed particle hydrodynamics models of astronomy, rendered as movies"};
+  // One line per bad command line, like every other bad input; what the user typed may be of
+  // any length, so it is cut short.
+  app.failure_message([](const CLI::App*, const CLI::Error& error) {
+    return fmt::format("sphlab: error: {} (see sphlab --help)\n", sphlab::elide(error.what(), 300));
+  });
   app.set_version_flag("--version", "sphlab " SPHLAB_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // --threads may follow the subcommand
   int threads = 0;
   app.add_option("--threads", threads, "Threads for simulation and benchmarks (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator([](std::string& text) { return sphlab::app::threads_problem(text); },
+                             fmt::format("1..{}", sphlab::app::max_threads()), "thread count"));
+  const CLI::Validator folder_name(
+      [](std::string& text) {
+        return text.empty() ? std::string("expected a folder name, got an empty one")
+                            : std::string();
+      },
+      "DIR", "folder name");
 
   sphlab::app::RunOptions run_options;
   CLI::App* run = app.add_subcommand("run", "Simulate a scene and render it to DIR/<scene>.mp4");
   run->add_option("scene", run_options.scene, "Scene file (TOML), e.g. scenes/roche.toml")
       ->required();
-  run->add_option("--out", run_options.out, "Output folder (default: output/<scene name>/)");
+  run->add_option("--out", run_options.out, "Output folder (default: output/<scene name>/)")
+      ->check(folder_name);
   run->add_option("--set", run_options.overrides,
                   "Override a scene key by its dotted path, e.g. --set resolution.particles=1500")
       ->expected(1)
@@ -55,7 +70,8 @@ int main(int argc, char** argv) {
       "validate", "Run the validation cases; write DIR/report.html, report.json and junit.xml");
   validate->add_flag("--quick", validate_options.quick,
                      "Reduced resolution: every case family in about a minute on two cores");
-  validate->add_option("--out", validate_options.out, "Report folder (default: output/validate)");
+  validate->add_option("--out", validate_options.out, "Report folder (default: output/validate)")
+      ->check(folder_name);
   validate->add_option("--only", validate_options.only, "Run only these cases (names as reported)")
       ->expected(1, -1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -66,6 +82,10 @@ int main(int argc, char** argv) {
   // Runs after parsing, before any subcommand's callback.
   app.parse_complete_callback([&] {
     if (threads > 0) omp_set_num_threads(threads);
+    // OMP_NUM_THREADS is a thread count given another way, and as able to crash the runtime.
+    if (threads == 0 && omp_get_max_threads() > sphlab::app::max_threads())
+      throw CLI::ValidationError(
+          "OMP_NUM_THREADS", sphlab::app::threads_problem(std::to_string(omp_get_max_threads())));
   });
   try {
     app.parse(argc, argv);

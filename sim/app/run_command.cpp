@@ -5,12 +5,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common/stopwatch.hpp"
+#include "common/text.hpp"
 #include "render/movie_pipeline.hpp"
 #include "sim/analytic/jeans.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/app/progress_display.hpp"
+#include "sim/app/run_folder.hpp"
+#include "sim/app/run_limits.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/driver.hpp"
 #include "sim/run/step_log.hpp"
@@ -60,14 +64,29 @@ int run_command(const RunOptions& options) {
     fmt::print(stderr, "sphlab: error: {}\n", error.what());
     return 2;
   }
-  const std::filesystem::path folder =
-      options.out.value_or(std::filesystem::path("output") / scene.file.stem());
+  const double neighbours =
+      scene.physics.hydro.enabled ? scene.physics.hydro.smoothing.target_neighbours : 0;
+  const std::string problem = memory_problem(scene.particles, neighbours, omp_get_max_threads());
+  if (!problem.empty()) {
+    fmt::print(stderr, "sphlab: error: {}: resolution.particles = {}: {}\n",
+               elide(scene.file.string(), 200), scene.particles, problem);
+    return 2;
+  }
+  // Held until the run returns: no other run writes here meanwhile (declared first, so released
+  // after every output below is finished or removed).
+  std::optional<RunFolder> owned;
+  try {
+    owned.emplace(options.out.value_or(std::filesystem::path("output") / scene.file.stem()));
+  } catch (const FolderError& error) {
+    fmt::print(stderr, "sphlab: error: {}\n", error.what());
+    return 2;
+  }
+  const std::filesystem::path& folder = owned->path();
   const std::string stem = scene.file.stem().string();
-  std::filesystem::create_directories(folder);
 
   ProgressDisplay display(scene.units);
-  display.message(fmt::format("sphlab: {} — {} particles, {} threads", scene.title, scene.particles,
-                              omp_get_max_threads()));
+  display.message(fmt::format("sphlab: {} — {} particles, {} threads", elide(scene.title),
+                              scene.particles, omp_get_max_threads()));
   const Stopwatch setup_clock;
   InitialState initial;
   try {
