@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "sim/analytic/lane_emden.hpp"
 #include "sim/scene/physical_limits.hpp"
@@ -192,6 +193,11 @@ void read_output(TableReader output, Scene& s) {
       "interval", {0, (s.end_time - s.start_time) / u.time, true, false}) * u.time;
   s.fps = static_cast<int>(output.integer("fps", 30, 1, 240));
   s.render.write_frames = output.boolean("frames", false);
+  s.snapshots = output.boolean("snapshots", true);
+  // Snapshots are taken at output times, so they cannot come more often than the frames.
+  const double frame_interval = s.output_interval / u.time;
+  s.snapshot_interval =
+      output.number("snapshot_interval", 10 * frame_interval, {frame_interval, INFINITY}) * u.time;
   output.finish();
 }
 
@@ -419,11 +425,14 @@ void read_render(TableReader render, Scene& s) {
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   toml::table root = parse_scene_file(file);
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
+  std::ostringstream resolved;
+  resolved << root;
 
   auto source = std::make_shared<TableReader::Source>(TableReader::Source{file, overrides});
   TableReader top(&root, "", source);
   Scene s;
   s.file = file;
+  s.resolved_toml = resolved.str();
   s.title = top.text("title", file.stem().string());
   top.text("description", "");
   s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));

@@ -92,6 +92,9 @@ struct RenderSpec {
 struct Scene {
   std::filesystem::path file;
   std::string title;
+  // The file as read with the --set overrides applied, written out as TOML: what a snapshot
+  // records so that its run can be repeated.
+  std::string resolved_toml;
   Units units;
   std::uint64_t seed = 1;
 
@@ -102,6 +105,10 @@ struct Scene {
 
   double start_time = 0, end_time = 0, output_interval = 0;  // s
   int fps = 30;
+  // HDF5 snapshots of the whole state (sim/io): at the first output, every snapshot_interval
+  // after it, and at the end.
+  bool snapshots = true;
+  double snapshot_interval = 0;  // s
 
   std::size_t particles = 0;
   int width = 1280, height = 720;

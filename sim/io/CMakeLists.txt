@@ -1,0 +1,12 @@
+# Snapshots in HDF5 (Debian's serial library, C API) and the formats exported from them: what
+# the run writes and the export command converts. Apart from sphlab_sim so that only the
+# program and its tests link HDF5.
+add_library(sphlab_io STATIC
+  hdf5.cpp
+  snapshot.cpp
+  snapshot_series.cpp
+  export.cpp
+)
+target_include_directories(sphlab_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_io PUBLIC sphlab_sim hdf5::hdf5 fmt::fmt)
+target_compile_definitions(sphlab_io PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")
