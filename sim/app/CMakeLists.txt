@@ -17,8 +17,10 @@ add_executable(sphlab
   bench_timesteps.cpp
   progress_display.cpp
   validate_command.cpp
+  export_command.cpp
 )
-target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_render sphlab_validation CLI11::CLI11 fmt::fmt)
+target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render sphlab_validation CLI11::CLI11
+                      fmt::fmt)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support)

@@ -11,6 +11,7 @@
 #include "common/text.hpp"
 #include "render/allocator_tuning.hpp"
 #include "sim/app/bench_command.hpp"
+#include "sim/app/export_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/run_limits.hpp"
 #include "sim/app/validate_command.hpp"
@@ -77,6 +78,17 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   validate->add_option("--compare", validate_options.compare,
                        "An earlier report.json: mark every metric that got worse beyond noise");
+  sphlab::app::ExportOptions export_options;
+  CLI::App* export_snapshot = app.add_subcommand(
+      "export", "Convert a snapshot (DIR/snapshots/*.hdf5) for tools that do not read it");
+  export_snapshot->add_option("snapshot", export_options.snapshot, "Snapshot file (HDF5)")
+      ->required();
+  export_snapshot->add_option("--format", export_options.format,
+                              "gadget: GADGET format 1 (SPLASH's -f gadget); csv: a table")
+      ->required()
+      ->check(CLI::IsMember({"gadget", "csv"}));
+  export_snapshot->add_option("--out", export_options.out,
+                              "Output file (default: the snapshot's name, .gadget or .csv)");
   sphlab::app::add_bench_commands(app);
 
   // Runs after parsing, before any subcommand's callback.
@@ -99,6 +111,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return sphlab::app::run_command(run_options);
+    if (*export_snapshot) return sphlab::app::export_command(export_options);
     if (*validate) {
       validate_options.adapt_threads = threads == 0;
       return sphlab::app::validate_command(validate_options);

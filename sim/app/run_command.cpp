@@ -15,6 +15,7 @@
 #include "sim/app/progress_display.hpp"
 #include "sim/app/run_folder.hpp"
 #include "sim/app/run_limits.hpp"
+#include "sim/io/snapshot_series.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/driver.hpp"
 #include "sim/run/step_log.hpp"
@@ -120,6 +121,7 @@ int run_command(const RunOptions& options) {
   render::MoviePipeline pipeline(movie);
   DiagnosticsCsv csv(folder / "diagnostics.csv");
   StepLog step_log(folder / "steps.log");
+  io::SnapshotSeries snapshots(scene, sim, folder);
 
   const Schedule schedule{.start = sim.time(),
                           .interval = scene.output_interval,
@@ -148,13 +150,20 @@ int run_command(const RunOptions& options) {
     }
     return Verdict::go_on;
   };
-  observer.on_output = [&](Simulation& s, int, const Diagnostics& d) {
+  observer.on_output = [&](Simulation& s, int output, const Diagnostics& d) {
     csv.write(d, s.steps(), s.gas().size());
     pipeline.submit(views.view(s));
+    snapshots.on_output(s, output);
     ++progress.outputs;
     return Verdict::go_on;
   };
   const DriveOutcome outcome = drive(sim, schedule, limits, observer);
+  // The final state, unless the run went unstable: that state cannot be trusted.
+  if (outcome.stable()) snapshots.on_output(sim, outcome.outputs - 1, true);
+  if (snapshots.written() > 0)
+    display.message(fmt::format("  {} snapshots in {}: {:.1f} MB, {:.2f} s writing",
+                                snapshots.written(), snapshots.folder().string(),
+                                snapshots.bytes() / 1e6, snapshots.seconds()));
   report(sim, true);
   display.finish();
   pipeline.finish();

@@ -4,3 +4,10 @@ sphlab_test(test_io LABEL unit
   SOURCES test_snapshot.cpp
   LIBS sphlab_io)
 target_compile_definitions(test_io PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+sphlab_test(test_io_clients LABEL validation
+  SOURCES test_snapshot_clients.cpp
+  LIBS sphlab_io)
+target_compile_definitions(test_io_clients PRIVATE
+  SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_io_clients sphlab)
