@@ -11,12 +11,18 @@ endif()
 
 option(SPHLAB_NATIVE "Optimise for the building machine (-march=native)" ON)
 set(SPHLAB_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread")
+# The lanes of sim/core/simd.hpp: AVX-512 where the compiler targets it, else portable loops.
+option(SPHLAB_SIMD_PORTABLE "Use the portable lanes everywhere, even where AVX-512 is available" OFF)
+option(SPHLAB_PORTABLE_TESTS "Also build the gravity and neighbour code with the portable lanes and test it (test_sim_portable)" ON)
 
 add_compile_options(-Wall -Wextra)
 # No code reads errno after a math call; without this, sqrt cannot be vectorised.
 add_compile_options(-fno-math-errno)
 if(SPHLAB_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(SPHLAB_SIMD_PORTABLE)
+  add_compile_definitions(SPHLAB_SIMD_PORTABLE)
 endif()
 if(SPHLAB_SANITIZE)
   # -fno-sanitize-recover: undefined behaviour fails the test that meets it (by default

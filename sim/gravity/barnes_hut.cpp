@@ -1,14 +1,11 @@
 #include "sim/gravity/barnes_hut.hpp"
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "sim/core/parallel.hpp"
+#include "sim/core/simd.hpp"
 #include "sim/gravity/direct_kernels.hpp"
 
 namespace sphlab::gravity {
@@ -67,45 +64,37 @@ struct InteractionList {
     const std::size_t count = end - begin;
     if (particles + count > px.size())
       for (auto* v : {&px, &py, &pz, &pm}) v->resize(std::max<std::size_t>(256, 2 * (particles + count)));
-#if defined(__AVX512F__)
     // Leaves are short: eight at a time in line, not four library calls per leaf.
     for (std::size_t j = 0; j < count; j += 8) {
-      const __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
+      const simd::Mask k = simd::first_lanes(count - j);
       const auto copy = [&](const double* from, std::vector<double>& to) {
-        _mm512_mask_storeu_pd(to.data() + particles + j, k, _mm512_maskz_loadu_pd(k, from + begin + j));
+        simd::Double8::load(k, from + begin + j).store(k, to.data() + particles + j);
       };
       copy(xs, px);
       copy(ys, py);
       copy(zs, pz);
       copy(ms, pm);
     }
-#else
-    std::copy(xs + begin, xs + end, px.data() + particles);
-    std::copy(ys + begin, ys + end, py.data() + particles);
-    std::copy(zs + begin, zs + end, pz.data() + particles);
-    std::copy(ms + begin, ms + end, pm.data() + particles);
-#endif
     particles += count;
   }
 };
 
-// Which of the `count` cells from `first` pass the criterion seen from the box [lo, hi]: bit k
-// for cell first + k. Eight at a time with AVX-512.
+// Which of the `count` <= 8 cells from `first` (the children of one cell) pass the criterion
+// seen from the box [lo, hi]: bit k for cell first + k. In eight lanes with AVX-512; a loop over
+// the children with the portable lanes, which through them took a fifth longer on AVX2 (the
+// masked loads and the mask are emulated lane by lane).
 std::uint32_t usable_cells(const CellTable& t, std::uint32_t first, std::uint32_t count,
                            const Vec3& lo, const Vec3& hi) {
-#if defined(__AVX512F__)
-  const __mmask8 k = __mmask8((1u << count) - 1);  // count <= 8: the children of one cell
+#if defined(SPHLAB_SIMD_LANES_AVX512)
+  using D = simd::Double8;
+  const simd::Mask k = simd::first_lanes(count);
   const auto gap2 = [&](const std::vector<double>& c, int axis) {
-    const __m512d v = _mm512_maskz_loadu_pd(k, c.data() + first);
-    // (maskz_max: GCC 12 warns about the unmasked form)
-    const __m512d g = _mm512_maskz_max_pd(
-        0xff, _mm512_maskz_max_pd(0xff, _mm512_sub_pd(_mm512_set1_pd(lo[axis]), v),
-                                  _mm512_sub_pd(v, _mm512_set1_pd(hi[axis]))),
-        _mm512_setzero_pd());
-    return _mm512_mul_pd(g, g);
+    const D v = D::load(k, c.data() + first);
+    const D g = max(max(D::broadcast(lo[axis]) - v, v - D::broadcast(hi[axis])), D::zero());
+    return g * g;
   };
-  const __m512d d2 = _mm512_add_pd(_mm512_add_pd(gap2(t.x, 0), gap2(t.y, 1)), gap2(t.z, 2));
-  return _mm512_mask_cmp_pd_mask(k, d2, _mm512_maskz_loadu_pd(k, t.opening2.data() + first), _CMP_GT_OQ);
+  const D d2 = (gap2(t.x, 0) + gap2(t.y, 1)) + gap2(t.z, 2);
+  return greater(d2, D::load(k, t.opening2.data() + first), k);
 #else
   std::uint32_t bits = 0;
   for (std::uint32_t j = 0; j < count; ++j) {
@@ -116,13 +105,14 @@ std::uint32_t usable_cells(const CellTable& t, std::uint32_t first, std::uint32_
 #endif
 }
 
-// Appends the cells first + k for the set bits k of `use` to the list.
+// Appends the cells first + k for the set bits k of `use` to the list: with AVX-512 one
+// compressing store per quantity, with the portable lanes cell by cell (as usable_cells).
 void add_cells(const CellTable& t, std::uint32_t first, std::uint32_t use, InteractionList& list) {
-#if defined(__AVX512F__)
+#if defined(SPHLAB_SIMD_LANES_AVX512)
   list.make_room_for_cells(8);
-  const __mmask8 k = __mmask8(use);
+  const auto k = static_cast<simd::Mask>(use);
   const auto copy = [&](const std::vector<double>& from, std::vector<double>& to) {
-    _mm512_mask_compressstoreu_pd(to.data() + list.cells, k, _mm512_maskz_loadu_pd(k, from.data() + first));
+    simd::Double8::load(k, from.data() + first).compress_store(k, to.data() + list.cells);
   };
   copy(t.x, list.x);
   copy(t.y, list.y);
@@ -134,7 +124,7 @@ void add_cells(const CellTable& t, std::uint32_t first, std::uint32_t use, Inter
   copy(t.qyy, list.qyy);
   copy(t.qyz, list.qyz);
   copy(t.qzz, list.qzz);
-  list.cells += static_cast<std::size_t>(__builtin_popcount(use));
+  list.cells += static_cast<std::size_t>(simd::lane_count(k));
 #else
   for (std::uint32_t j = 0; use != 0; ++j, use >>= 1)
     if (use & 1u) list.add_cell(t, first + j);

@@ -1,14 +1,21 @@
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 
+#include "sim/core/simd.hpp"
 #include "sim/core/vec.hpp"
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
+// The tree methods' near-field sums, in two forms selected by sim/core/simd.hpp's switch:
+//   lane_form  eight sources at a time in simd's lanes, two targets per pass, the batch past
+//              the end masked off: with AVX-512's lanes, what -march=native builds here run;
+//   loop_form  one target at a time in plain loops that the compiler vectorises for whatever
+//              the target machine has: with the portable lanes. The lane form through the
+//              portable lanes is two to three times slower than these on AVX2 (the compiler
+//              keeps the emulated lanes largely scalar), so the loops stay.
+// The lane form takes the lane type as a template parameter, so that a test runs the same sums
+// through both lane implementations and the loop form and compares them.
 namespace sphlab::gravity {
 
 // Sums of Plummer pair terms per unit G, for the tree methods' near fields.
@@ -16,114 +23,61 @@ struct PairSum {
   double ax = 0, ay = 0, az = 0, phi = 0;
 };
 
-#if defined(__AVX512F__)
-// 1 / sqrt(r2) in eight lanes: AVX-512's 14-bit estimate and two Newton steps,
-// y <- y (3/2 - r2 y^2 / 2), to full double precision.
-inline __m512d inverse_sqrt(__m512d r2) {
-  const __m512d h = _mm512_mul_pd(_mm512_set1_pd(0.5), r2), three_halves = _mm512_set1_pd(1.5);
-  __m512d y = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), three_halves));
-  return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), three_halves));
-}
-
-// 1 / sqrt(r2) in eight lanes to a relative 6e-13 in five operations instead of seven: the
-// 14-bit estimate y0 and one third-order step, y = y0 (1 + e/2 + 3e^2/8) with e = 1 - r2 y0^2
-// (|e| < 1.3e-4, so the first omitted term, 5e^3/16, is below 6e-13). For the FMM's near field,
-// whose force errors are 1e-3 and whose pair terms stay exactly antisymmetric whatever their
-// rounding, and for Barnes-Hut's cell terms; direct summation, the reference, and Barnes-Hut's
-// particle pairs keep the full-precision form above.
-inline __m512d inverse_sqrt_6e13(__m512d r2) {
-  const __m512d y = _mm512_maskz_rsqrt14_pd(__mmask8(0xff), r2);
-  const __m512d e = _mm512_fnmadd_pd(r2, _mm512_mul_pd(y, y), _mm512_set1_pd(1.0));
-  const __m512d series = _mm512_fmadd_pd(e, _mm512_set1_pd(0.375), _mm512_set1_pd(0.5));
-  return _mm512_fmadd_pd(_mm512_mul_pd(y, e), series, y);
-}
-
-// The eight lanes' partial sums added up; `sp` holds +m/r terms, the potential is their negative.
-inline PairSum lane_sums(__m512d sx, __m512d sy, __m512d sz, __m512d sp) {
-  alignas(64) double lanes[4][8];
-  _mm512_store_pd(lanes[0], sx);
-  _mm512_store_pd(lanes[1], sy);
-  _mm512_store_pd(lanes[2], sz);
-  _mm512_store_pd(lanes[3], sp);
-  PairSum s;
-  for (int l = 0; l < 8; ++l) {
-    s.ax += lanes[0][l];
-    s.ay += lanes[1][l];
-    s.az += lanes[2][l];
-    s.phi -= lanes[3][l];
-  }
-  return s;
-}
-#endif
-
 // Sums for two target points at once.
 struct TwoPairSums {
   PairSum first, second;
 };
 
+namespace lane_form {
+
+// The eight lanes' partial sums added up, each in lane order; `sp` holds +m/r terms, the
+// potential is their negative.
+template <class D>
+PairSum lane_sums(const D& sx, const D& sy, const D& sz, const D& sp) {
+  return {reduce_add(sx), reduce_add(sy), reduce_add(sz), -reduce_add(sp)};
+}
+
 // The pull of sources [0, count) on the points p and p2, skipping for each the source at index
 // `self` and `self2` (pass count or more to skip none); each load of a source serves both. The
-// inverse distance starts from AVX-512's rsqrt14 estimate (14 bits) and takes two Newton steps,
-// y <- y (3/2 - r^2 y^2 / 2), to full double precision: far cheaper than a square root and a
-// division. Without AVX-512 the compiler's vector square root and division are used.
+// inverse distance to full double precision (simd's inverse_sqrt): these are the reference
+// pair sums, which the tests compare with direct summation to 1e-13.
+template <class D = simd::Double8>
 inline TwoPairSums gather_pairs(const double* __restrict x, const double* __restrict y,
                                 const double* __restrict z, const double* __restrict m,
                                 std::size_t count, std::size_t self, std::size_t self2,
                                 const Vec3& p, const Vec3& p2, double eps2) {
-#if defined(__AVX512F__)
-  const __m512d soft = _mm512_set1_pd(eps2), one = _mm512_set1_pd(1.0);
+  const D soft = D::broadcast(eps2), one = D::broadcast(1.0), zero = D::zero();
   struct Target {
-    __m512d x, y, z, sx, sy, sz, sp;
+    D x, y, z, sx, sy, sz, sp;
     std::size_t self;
   };
-  const __m512d zero = _mm512_setzero_pd();
-  Target t[2] = {{_mm512_set1_pd(p.x()), _mm512_set1_pd(p.y()), _mm512_set1_pd(p.z()), zero, zero, zero, zero, self},
-                 {_mm512_set1_pd(p2.x()), _mm512_set1_pd(p2.y()), _mm512_set1_pd(p2.z()), zero, zero, zero, zero, self2}};
+  Target t[2] = {
+      {D::broadcast(p.x()), D::broadcast(p.y()), D::broadcast(p.z()), zero, zero, zero, zero, self},
+      {D::broadcast(p2.x()), D::broadcast(p2.y()), D::broadcast(p2.z()), zero, zero, zero, zero,
+       self2}};
   for (std::size_t j = 0; j < count; j += 8) {
-    const __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
-    const __m512d xj = _mm512_maskz_loadu_pd(k, x + j), yj = _mm512_maskz_loadu_pd(k, y + j);
-    const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
+    const simd::Mask k = simd::first_lanes(count - j);
+    const D xj = D::load(k, x + j), yj = D::load(k, y + j), zj = D::load(k, z + j),
+            mj = D::load(k, m + j);
     for (Target& o : t) {
-      __mmask8 ko = k;
-      if (o.self >= j && o.self < j + 8) ko &= __mmask8(~(1u << (o.self - j)));
-      const __m512d dx = _mm512_sub_pd(xj, o.x), dy = _mm512_sub_pd(yj, o.y), dz = _mm512_sub_pd(zj, o.z);
-      const __m512d mo = _mm512_maskz_mov_pd(ko, mj);
+      // A branch, not a select: the compiler then splits the loop where j passes o.self and
+      // drops the test from the iterations after it.
+      simd::Mask ko = k;
+      if (o.self >= j && o.self < j + 8) ko = simd::without_lane(k, o.self - j);
+      const D dx = xj - o.x, dy = yj - o.y, dz = zj - o.z;
+      const D mo = zero_unless(ko, mj);
       // Masked-off lanes get r^2 = 1: finite, and their mass is zero.
-      const __m512d r2 = _mm512_mask_blend_pd(
-          ko, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inv = inverse_sqrt(r2);
-      const __m512d f = _mm512_mul_pd(mo, _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv)));
-      o.sx = _mm512_fmadd_pd(f, dx, o.sx);
-      o.sy = _mm512_fmadd_pd(f, dy, o.sy);
-      o.sz = _mm512_fmadd_pd(f, dz, o.sz);
-      o.sp = _mm512_fmadd_pd(mo, inv, o.sp);
+      const D r2 = select(ko, fma(dx, dx, fma(dy, dy, fma(dz, dz, soft))), one);
+      const D inv = inverse_sqrt(r2);
+      const D f = mo * (inv * (inv * inv));
+      o.sx = fma(f, dx, o.sx);
+      o.sy = fma(f, dy, o.sy);
+      o.sz = fma(f, dz, o.sz);
+      o.sp = fma(mo, inv, o.sp);
     }
   }
-  return {lane_sums(t[0].sx, t[0].sy, t[0].sz, t[0].sp), lane_sums(t[1].sx, t[1].sy, t[1].sz, t[1].sp)};
-#else
-  TwoPairSums out;
-  PairSum* sums[2] = {&out.first, &out.second};
-  const Vec3* points[2] = {&p, &p2};
-  const std::size_t selves[2] = {self, self2};
-  for (int o = 0; o < 2; ++o) {
-    const double px = points[o]->x(), py = points[o]->y(), pz = points[o]->z();
-    double ax = 0, ay = 0, az = 0, phi = 0;
-#pragma omp simd reduction(+ : ax, ay, az, phi)
-    for (std::size_t j = 0; j < count; ++j) {
-      const double other = j == selves[o] ? 0.0 : 1.0;  // +1 keeps the unused self term finite
-      const double dx = x[j] - px, dy = y[j] - py, dz = z[j] - pz;
-      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2 + (1.0 - other));
-      const double f = other * m[j] * inv * inv * inv;
-      ax += f * dx;
-      ay += f * dy;
-      az += f * dz;
-      phi -= other * m[j] * inv;
-    }
-    *sums[o] = {ax, ay, az, phi};
-  }
-  return out;
-#endif
+  return {lane_sums(t[0].sx, t[0].sy, t[0].sz, t[0].sp),
+          lane_sums(t[1].sx, t[1].sy, t[1].sz, t[1].sp)};
 }
 
 // The pull of multipole sources [0, count) (centre x, y, z, mass m, second moments qxx..qzz)
@@ -136,6 +90,7 @@ inline TwoPairSums gather_pairs(const double* __restrict x, const double* __rest
 //   a   = -i^3 [(M - 1.5 i^2 tr Q + 7.5 i^4 d.Qd) d - 3 i^2 Qd]
 //   phi = -i   [M + i^2 (1.5 i^2 d.Qd - 0.5 tr Q)]      (d = p - centre),
 // a fifth fewer operations than term by term.
+template <class D = simd::Double8>
 inline TwoPairSums gather_cells(const double* __restrict x, const double* __restrict y,
                                 const double* __restrict z, const double* __restrict m,
                                 const double* __restrict qxx, const double* __restrict qxy,
@@ -143,62 +98,178 @@ inline TwoPairSums gather_cells(const double* __restrict x, const double* __rest
                                 const double* __restrict qyz, const double* __restrict qzz,
                                 std::size_t count, const Vec3& p, const Vec3& p2, double eps2,
                                 bool quadrupole) {
-#if defined(__AVX512F__)
-  const __m512d half = _mm512_set1_pd(0.5), three_halves = _mm512_set1_pd(1.5);
-  const __m512d soft = _mm512_set1_pd(eps2), one = _mm512_set1_pd(1.0);
-  const __m512d three = _mm512_set1_pd(3.0), fifteen_halves = _mm512_set1_pd(7.5);
+  const D half = D::broadcast(0.5), three_halves = D::broadcast(1.5);
+  const D soft = D::broadcast(eps2), one = D::broadcast(1.0);
+  const D three = D::broadcast(3.0), fifteen_halves = D::broadcast(7.5), zero = D::zero();
   struct Target {
-    __m512d x, y, z, sx, sy, sz, sp;
+    D x, y, z, sx, sy, sz, sp;
   };
-  Target t[2] = {{_mm512_set1_pd(p.x()), _mm512_set1_pd(p.y()), _mm512_set1_pd(p.z()),
-                  _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()},
-                 {_mm512_set1_pd(p2.x()), _mm512_set1_pd(p2.y()), _mm512_set1_pd(p2.z()),
-                  _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()}};
+  Target t[2] = {
+      {D::broadcast(p.x()), D::broadcast(p.y()), D::broadcast(p.z()), zero, zero, zero, zero},
+      {D::broadcast(p2.x()), D::broadcast(p2.y()), D::broadcast(p2.z()), zero, zero, zero, zero}};
   for (std::size_t j = 0; j < count; j += 8) {
-    const __mmask8 k = count - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (count - j)) - 1);
-    const __m512d cx = _mm512_maskz_loadu_pd(k, x + j), cy = _mm512_maskz_loadu_pd(k, y + j);
-    const __m512d cz = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
-    __m512d q_xx = mj, q_xy = mj, q_xz = mj, q_yy = mj, q_yz = mj, q_zz = mj, trace = mj;
+    const simd::Mask k = simd::first_lanes(count - j);
+    const D cx = D::load(k, x + j), cy = D::load(k, y + j), cz = D::load(k, z + j),
+            mj = D::load(k, m + j);
+    D q_xx = mj, q_xy = mj, q_xz = mj, q_yy = mj, q_yz = mj, q_zz = mj, trace = mj;
     if (quadrupole) {
-      q_xx = _mm512_maskz_loadu_pd(k, qxx + j), q_xy = _mm512_maskz_loadu_pd(k, qxy + j);
-      q_xz = _mm512_maskz_loadu_pd(k, qxz + j), q_yy = _mm512_maskz_loadu_pd(k, qyy + j);
-      q_yz = _mm512_maskz_loadu_pd(k, qyz + j), q_zz = _mm512_maskz_loadu_pd(k, qzz + j);
-      trace = _mm512_add_pd(q_xx, _mm512_add_pd(q_yy, q_zz));
+      q_xx = D::load(k, qxx + j), q_xy = D::load(k, qxy + j), q_xz = D::load(k, qxz + j);
+      q_yy = D::load(k, qyy + j), q_yz = D::load(k, qyz + j), q_zz = D::load(k, qzz + j);
+      trace = q_xx + (q_yy + q_zz);
     }
     for (Target& o : t) {
-      const __m512d dx = _mm512_sub_pd(o.x, cx), dy = _mm512_sub_pd(o.y, cy), dz = _mm512_sub_pd(o.z, cz);
-      const __m512d r2 = _mm512_mask_blend_pd(
-          k, one, _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inv = inverse_sqrt_6e13(r2);
-      const __m512d inv2 = _mm512_mul_pd(inv, inv);
-      const __m512d inv3 = _mm512_mul_pd(inv, inv2);
+      const D dx = o.x - cx, dy = o.y - cy, dz = o.z - cz;
+      const D r2 = select(k, fma(dx, dx, fma(dy, dy, fma(dz, dz, soft))), one);
+      const D inv = inverse_sqrt_6e13(r2);
+      const D inv2 = inv * inv;
+      const D inv3 = inv * inv2;
       if (!quadrupole) {
-        const __m512d f = _mm512_mul_pd(mj, inv3);
-        o.sx = _mm512_fnmadd_pd(f, dx, o.sx);
-        o.sy = _mm512_fnmadd_pd(f, dy, o.sy);
-        o.sz = _mm512_fnmadd_pd(f, dz, o.sz);
-        o.sp = _mm512_fmadd_pd(mj, inv, o.sp);
+        const D f = mj * inv3;
+        o.sx = fnma(f, dx, o.sx);
+        o.sy = fnma(f, dy, o.sy);
+        o.sz = fnma(f, dz, o.sz);
+        o.sp = fma(mj, inv, o.sp);
         continue;
       }
-      const __m512d qx = _mm512_fmadd_pd(q_xx, dx, _mm512_fmadd_pd(q_xy, dy, _mm512_mul_pd(q_xz, dz)));
-      const __m512d qy = _mm512_fmadd_pd(q_xy, dx, _mm512_fmadd_pd(q_yy, dy, _mm512_mul_pd(q_yz, dz)));
-      const __m512d qz = _mm512_fmadd_pd(q_xz, dx, _mm512_fmadd_pd(q_yz, dy, _mm512_mul_pd(q_zz, dz)));
-      const __m512d xqx = _mm512_fmadd_pd(dx, qx, _mm512_fmadd_pd(dy, qy, _mm512_mul_pd(dz, qz)));
+      const D qx = fma(q_xx, dx, fma(q_xy, dy, q_xz * dz));
+      const D qy = fma(q_xy, dx, fma(q_yy, dy, q_yz * dz));
+      const D qz = fma(q_xz, dx, fma(q_yz, dy, q_zz * dz));
+      const D xqx = fma(dx, qx, fma(dy, qy, dz * qz));
       // M - 1.5 i^2 tr + 7.5 i^4 xQx, and 3 i^2
-      const __m512d radial = _mm512_fmadd_pd(
-          inv2, _mm512_fnmadd_pd(three_halves, trace, _mm512_mul_pd(_mm512_mul_pd(fifteen_halves, inv2), xqx)), mj);
-      const __m512d tangential = _mm512_mul_pd(three, inv2);
-      o.sx = _mm512_fnmadd_pd(inv3, _mm512_fmsub_pd(radial, dx, _mm512_mul_pd(tangential, qx)), o.sx);
-      o.sy = _mm512_fnmadd_pd(inv3, _mm512_fmsub_pd(radial, dy, _mm512_mul_pd(tangential, qy)), o.sy);
-      o.sz = _mm512_fnmadd_pd(inv3, _mm512_fmsub_pd(radial, dz, _mm512_mul_pd(tangential, qz)), o.sz);
+      const D radial = fma(inv2, fnma(three_halves, trace, (fifteen_halves * inv2) * xqx), mj);
+      const D tangential = three * inv2;
+      o.sx = fnma(inv3, fms(radial, dx, tangential * qx), o.sx);
+      o.sy = fnma(inv3, fms(radial, dy, tangential * qy), o.sy);
+      o.sz = fnma(inv3, fms(radial, dz, tangential * qz), o.sz);
       // M + i^2 (1.5 i^2 xQx - 0.5 tr)
-      const __m512d level = _mm512_fmadd_pd(
-          inv2, _mm512_fnmadd_pd(half, trace, _mm512_mul_pd(_mm512_mul_pd(three_halves, inv2), xqx)), mj);
-      o.sp = _mm512_fmadd_pd(inv, level, o.sp);
+      const D level = fma(inv2, fnma(half, trace, (three_halves * inv2) * xqx), mj);
+      o.sp = fma(inv, level, o.sp);
     }
   }
-  return {lane_sums(t[0].sx, t[0].sy, t[0].sz, t[0].sp), lane_sums(t[1].sx, t[1].sy, t[1].sz, t[1].sp)};
-#else
+  return {lane_sums(t[0].sx, t[0].sy, t[0].sz, t[0].sp),
+          lane_sums(t[1].sx, t[1].sy, t[1].sz, t[1].sp)};
+}
+
+// Direct Plummer pairs between particles [a0, a1) and [b0, b1) (disjoint), each pair once for
+// both sides (per unit G): the FMM's near field. A pair's value is used with opposite signs, so
+// momentum is conserved whatever the rounding, and the inverse distance is the 6e-13 form.
+// Particles of A are taken two at a time, so that each load and store of B's coordinates and
+// sums serves two pairs; put the longer range in B.
+template <class D = simd::Double8>
+void mutual_pairs(const double* __restrict x, const double* __restrict y,
+                  const double* __restrict z, const double* __restrict m, std::size_t a0,
+                  std::size_t a1, std::size_t b0, std::size_t b1, double eps2,
+                  double* __restrict ax, double* __restrict ay, double* __restrict az,
+                  double* __restrict phi) {
+  const D soft = D::broadcast(eps2), zero = D::zero();
+  const auto add_sums = [&](std::size_t i, const std::array<double, 4>& s) {
+    ax[i] += s[0];
+    ay[i] += s[1];
+    az[i] += s[2];
+    phi[i] -= s[3];
+  };
+  std::size_t i = a0;
+  for (; i + 1 < a1; i += 2) {
+    const D xi = D::broadcast(x[i]), yi = D::broadcast(y[i]), zi = D::broadcast(z[i]);
+    const D xk = D::broadcast(x[i + 1]), yk = D::broadcast(y[i + 1]), zk = D::broadcast(z[i + 1]);
+    const D mi = D::broadcast(m[i]), mk = D::broadcast(m[i + 1]);
+    D sx = zero, sy = zero, sz = zero, sp = zero;
+    D tx = zero, ty = zero, tz = zero, tp = zero;
+    for (std::size_t j = b0; j < b1; j += 8) {
+      const simd::Mask k = simd::first_lanes(b1 - j);
+      const D xj = D::load(k, x + j), yj = D::load(k, y + j), zj = D::load(k, z + j),
+              mj = D::load(k, m + j);
+      const D dx = xj - xi, dy = yj - yi, dz = zj - zi;
+      const D ex = xj - xk, ey = yj - yk, ez = zj - zk;
+      const D inv = inverse_sqrt_6e13(fma(dx, dx, fma(dy, dy, fma(dz, dz, soft))));
+      const D inw = inverse_sqrt_6e13(fma(ex, ex, fma(ey, ey, fma(ez, ez, soft))));
+      const D inv3 = inv * (inv * inv), inw3 = inw * (inw * inw);
+      const D fi = mj * inv3, fj = mi * inv3;
+      const D gk = mj * inw3, gj = mk * inw3;
+      sx = masked_fma(k, fi, dx, sx);
+      sy = masked_fma(k, fi, dy, sy);
+      sz = masked_fma(k, fi, dz, sz);
+      sp = masked_fma(k, mj, inv, sp);
+      tx = masked_fma(k, gk, ex, tx);
+      ty = masked_fma(k, gk, ey, ty);
+      tz = masked_fma(k, gk, ez, tz);
+      tp = masked_fma(k, mj, inw, tp);
+      const D bx = fma(fj, dx, gj * ex), by = fma(fj, dy, gj * ey), bz = fma(fj, dz, gj * ez);
+      const D bp = fma(mi, inv, mk * inw);
+      (D::load(k, ax + j) - bx).store(k, ax + j);
+      (D::load(k, ay + j) - by).store(k, ay + j);
+      (D::load(k, az + j) - bz).store(k, az + j);
+      (D::load(k, phi + j) - bp).store(k, phi + j);
+    }
+    add_sums(i, reduce_add4(sx, sy, sz, sp));
+    add_sums(i + 1, reduce_add4(tx, ty, tz, tp));
+  }
+  for (; i < a1; ++i) {
+    const D xi = D::broadcast(x[i]), yi = D::broadcast(y[i]), zi = D::broadcast(z[i]);
+    const D mi = D::broadcast(m[i]);
+    D sx = zero, sy = zero, sz = zero, sp = zero;
+    for (std::size_t j = b0; j < b1; j += 8) {
+      const simd::Mask k = simd::first_lanes(b1 - j);
+      const D dx = D::load(k, x + j) - xi, dy = D::load(k, y + j) - yi, dz = D::load(k, z + j) - zi;
+      const D mj = D::load(k, m + j);
+      const D inv = inverse_sqrt_6e13(fma(dx, dx, fma(dy, dy, fma(dz, dz, soft))));
+      const D inv3 = inv * (inv * inv);
+      const D fi = mj * inv3, fj = mi * inv3;
+      sx = masked_fma(k, fi, dx, sx);
+      sy = masked_fma(k, fi, dy, sy);
+      sz = masked_fma(k, fi, dz, sz);
+      sp = masked_fma(k, mj, inv, sp);
+      fnma(fj, dx, D::load(k, ax + j)).store(k, ax + j);
+      fnma(fj, dy, D::load(k, ay + j)).store(k, ay + j);
+      fnma(fj, dz, D::load(k, az + j)).store(k, az + j);
+      fnma(mi, inv, D::load(k, phi + j)).store(k, phi + j);
+    }
+    add_sums(i, reduce_add4(sx, sy, sz, sp));
+  }
+}
+
+}  // namespace lane_form
+
+namespace loop_form {
+
+// The sums of lane_form::gather_pairs, per target point: a source's self term is kept finite
+// (r^2 + 1) and weighted zero.
+inline TwoPairSums gather_pairs(const double* __restrict x, const double* __restrict y,
+                                const double* __restrict z, const double* __restrict m,
+                                std::size_t count, std::size_t self, std::size_t self2,
+                                const Vec3& p, const Vec3& p2, double eps2) {
+  TwoPairSums out;
+  PairSum* sums[2] = {&out.first, &out.second};
+  const Vec3* points[2] = {&p, &p2};
+  const std::size_t selves[2] = {self, self2};
+  for (int o = 0; o < 2; ++o) {
+    const double px = points[o]->x(), py = points[o]->y(), pz = points[o]->z();
+    double ax = 0, ay = 0, az = 0, phi = 0;
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+    for (std::size_t j = 0; j < count; ++j) {
+      const double other = j == selves[o] ? 0.0 : 1.0;
+      const double dx = x[j] - px, dy = y[j] - py, dz = z[j] - pz;
+      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2 + (1.0 - other));
+      const double f = other * m[j] * inv * inv * inv;
+      ax += f * dx;
+      ay += f * dy;
+      az += f * dz;
+      phi -= other * m[j] * inv;
+    }
+    *sums[o] = {ax, ay, az, phi};
+  }
+  return out;
+}
+
+// The sums of lane_form::gather_cells, per target point, term by term: g1 = -R^-3,
+// g2 = 3 R^-5, g3 = -15 R^-7 as in multipoles.hpp.
+inline TwoPairSums gather_cells(const double* __restrict x, const double* __restrict y,
+                                const double* __restrict z, const double* __restrict m,
+                                const double* __restrict qxx, const double* __restrict qxy,
+                                const double* __restrict qxz, const double* __restrict qyy,
+                                const double* __restrict qyz, const double* __restrict qzz,
+                                std::size_t count, const Vec3& p, const Vec3& p2, double eps2,
+                                bool quadrupole) {
   const double q_on = quadrupole ? 1.0 : 0.0;
   TwoPairSums out;
   PairSum* sums[2] = {&out.first, &out.second};
@@ -226,7 +297,49 @@ inline TwoPairSums gather_cells(const double* __restrict x, const double* __rest
     *sums[o] = {ax, ay, az, phi};
   }
   return out;
-#endif
 }
+
+// The pairs of lane_form::mutual_pairs, one particle of A at a time against all of B.
+inline void mutual_pairs(const double* __restrict x, const double* __restrict y,
+                         const double* __restrict z, const double* __restrict m, std::size_t a0,
+                         std::size_t a1, std::size_t b0, std::size_t b1, double eps2,
+                         double* __restrict ax, double* __restrict ay, double* __restrict az,
+                         double* __restrict phi) {
+  for (std::size_t i = a0; i < a1; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i], mi = m[i];
+    double sx = 0, sy = 0, sz = 0, sp = 0;
+#pragma omp simd reduction(+ : sx, sy, sz, sp)
+    for (std::size_t j = b0; j < b1; ++j) {
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2);
+      const double inv3 = inv * inv * inv;
+      const double fi = m[j] * inv3, fj = mi * inv3;
+      sx += fi * dx;
+      sy += fi * dy;
+      sz += fi * dz;
+      sp += m[j] * inv;
+      ax[j] -= fj * dx;
+      ay[j] -= fj * dy;
+      az[j] -= fj * dz;
+      phi[j] -= mi * inv;
+    }
+    ax[i] += sx;
+    ay[i] += sy;
+    az[i] += sz;
+    phi[i] -= sp;
+  }
+}
+
+}  // namespace loop_form
+
+#if defined(SPHLAB_SIMD_LANES_AVX512)
+using lane_form::gather_cells;
+using lane_form::gather_pairs;
+using lane_form::mutual_pairs;
+#else
+using loop_form::gather_cells;
+using loop_form::gather_pairs;
+using loop_form::mutual_pairs;
+#endif
 
 }  // namespace sphlab::gravity

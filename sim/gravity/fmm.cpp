@@ -4,10 +4,6 @@
 
 #include <omp.h>
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -58,145 +54,11 @@ double opening_angle(double theta0, double mass_fraction) {
   return t;
 }
 
-// Direct Plummer pairs between particles [a0, a1) and [b0, b1), each pair once for both sides
-// (per unit G). A pair's value is used with opposite signs, so momentum is conserved.
-//
-// The inverse distance starts from the hardware estimate (AVX-512's rsqrt14, 14 bits) and takes
-// two Newton steps, y <- y (3/2 - r^2 y^2 / 2), to full double precision: far cheaper than a
-// square root and a division. Without AVX-512 the compiler's vector sqrt and divide are used.
-#if defined(__AVX512F__)
-// The lane sums of four vectors at once, as (sum a, sum b, sum c, sum d): halves added, then
-// pairs, in a few shuffles instead of four spills and 28 scalar additions. (The masked
-// extracts: GCC 12 warns about the unmasked ones.)
-inline __m256d lane_sums4(__m512d a, __m512d b, __m512d c, __m512d d) {
-  const __m256d a4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, a, 0), _mm512_maskz_extractf64x4_pd(0xf, a, 1));
-  const __m256d b4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, b, 0), _mm512_maskz_extractf64x4_pd(0xf, b, 1));
-  const __m256d c4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, c, 0), _mm512_maskz_extractf64x4_pd(0xf, c, 1));
-  const __m256d d4 = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xf, d, 0), _mm512_maskz_extractf64x4_pd(0xf, d, 1));
-  const __m256d ab = _mm256_hadd_pd(a4, b4);  // a0+a1, b0+b1, a2+a3, b2+b3
-  const __m256d cd = _mm256_hadd_pd(c4, d4);
-  return _mm256_add_pd(_mm256_permute2f128_pd(ab, cd, 0x20), _mm256_permute2f128_pd(ab, cd, 0x31));
-}
-
-// Particles i of A against a run of B: two of them at a time, so that each load and store of
-// B's coordinates and sums serves two pairs.
-void pair_block(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                const double* __restrict m, std::size_t a0, std::size_t a1, std::size_t b0,
-                std::size_t b1, double eps2, double* __restrict ax, double* __restrict ay,
-                double* __restrict az, double* __restrict phi) {
-  const __m512d soft = _mm512_set1_pd(eps2);
-  const auto add_sums = [&](std::size_t i, __m256d s) {
-    alignas(32) double lanes[4];
-    _mm256_store_pd(lanes, s);
-    ax[i] += lanes[0];
-    ay[i] += lanes[1];
-    az[i] += lanes[2];
-    phi[i] -= lanes[3];
-  };
-  std::size_t i = a0;
-  for (; i + 1 < a1; i += 2) {
-    const __m512d xi = _mm512_set1_pd(x[i]), yi = _mm512_set1_pd(y[i]), zi = _mm512_set1_pd(z[i]);
-    const __m512d xk = _mm512_set1_pd(x[i + 1]), yk = _mm512_set1_pd(y[i + 1]),
-                  zk = _mm512_set1_pd(z[i + 1]);
-    const __m512d mi = _mm512_set1_pd(m[i]), mk = _mm512_set1_pd(m[i + 1]);
-    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
-    __m512d tx = sx, ty = sx, tz = sx, tp = sx;
-    for (std::size_t j = b0; j < b1; j += 8) {
-      const __mmask8 k = b1 - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (b1 - j)) - 1);
-      const __m512d xj = _mm512_maskz_loadu_pd(k, x + j), yj = _mm512_maskz_loadu_pd(k, y + j);
-      const __m512d zj = _mm512_maskz_loadu_pd(k, z + j), mj = _mm512_maskz_loadu_pd(k, m + j);
-      const __m512d dx = _mm512_sub_pd(xj, xi), dy = _mm512_sub_pd(yj, yi), dz = _mm512_sub_pd(zj, zi);
-      const __m512d ex = _mm512_sub_pd(xj, xk), ey = _mm512_sub_pd(yj, yk), ez = _mm512_sub_pd(zj, zk);
-      const __m512d inv = inverse_sqrt_6e13(
-          _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inw = inverse_sqrt_6e13(
-          _mm512_fmadd_pd(ex, ex, _mm512_fmadd_pd(ey, ey, _mm512_fmadd_pd(ez, ez, soft))));
-      const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
-      const __m512d inw3 = _mm512_mul_pd(inw, _mm512_mul_pd(inw, inw));
-      const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);
-      const __m512d gk = _mm512_mul_pd(mj, inw3), gj = _mm512_mul_pd(mk, inw3);
-      sx = _mm512_mask3_fmadd_pd(fi, dx, sx, k);
-      sy = _mm512_mask3_fmadd_pd(fi, dy, sy, k);
-      sz = _mm512_mask3_fmadd_pd(fi, dz, sz, k);
-      sp = _mm512_mask3_fmadd_pd(mj, inv, sp, k);
-      tx = _mm512_mask3_fmadd_pd(gk, ex, tx, k);
-      ty = _mm512_mask3_fmadd_pd(gk, ey, ty, k);
-      tz = _mm512_mask3_fmadd_pd(gk, ez, tz, k);
-      tp = _mm512_mask3_fmadd_pd(mj, inw, tp, k);
-      const __m512d bx = _mm512_fmadd_pd(fj, dx, _mm512_mul_pd(gj, ex));
-      const __m512d by = _mm512_fmadd_pd(fj, dy, _mm512_mul_pd(gj, ey));
-      const __m512d bz = _mm512_fmadd_pd(fj, dz, _mm512_mul_pd(gj, ez));
-      const __m512d bp = _mm512_fmadd_pd(mi, inv, _mm512_mul_pd(mk, inw));
-      _mm512_mask_storeu_pd(ax + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, ax + j), bx));
-      _mm512_mask_storeu_pd(ay + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, ay + j), by));
-      _mm512_mask_storeu_pd(az + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, az + j), bz));
-      _mm512_mask_storeu_pd(phi + j, k, _mm512_sub_pd(_mm512_maskz_loadu_pd(k, phi + j), bp));
-    }
-    add_sums(i, lane_sums4(sx, sy, sz, sp));
-    add_sums(i + 1, lane_sums4(tx, ty, tz, tp));
-  }
-  for (; i < a1; ++i) {
-    const __m512d xi = _mm512_set1_pd(x[i]), yi = _mm512_set1_pd(y[i]), zi = _mm512_set1_pd(z[i]);
-    const __m512d mi = _mm512_set1_pd(m[i]);
-    __m512d sx = _mm512_setzero_pd(), sy = sx, sz = sx, sp = sx;
-    for (std::size_t j = b0; j < b1; j += 8) {
-      const __mmask8 k = b1 - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (b1 - j)) - 1);
-      const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, x + j), xi);
-      const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, y + j), yi);
-      const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(k, z + j), zi);
-      const __m512d mj = _mm512_maskz_loadu_pd(k, m + j);
-      const __m512d inv = inverse_sqrt_6e13(
-          _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_fmadd_pd(dz, dz, soft))));
-      const __m512d inv3 = _mm512_mul_pd(inv, _mm512_mul_pd(inv, inv));
-      const __m512d fi = _mm512_mul_pd(mj, inv3), fj = _mm512_mul_pd(mi, inv3);
-      sx = _mm512_mask3_fmadd_pd(fi, dx, sx, k);
-      sy = _mm512_mask3_fmadd_pd(fi, dy, sy, k);
-      sz = _mm512_mask3_fmadd_pd(fi, dz, sz, k);
-      sp = _mm512_mask3_fmadd_pd(mj, inv, sp, k);
-      _mm512_mask_storeu_pd(ax + j, k, _mm512_fnmadd_pd(fj, dx, _mm512_maskz_loadu_pd(k, ax + j)));
-      _mm512_mask_storeu_pd(ay + j, k, _mm512_fnmadd_pd(fj, dy, _mm512_maskz_loadu_pd(k, ay + j)));
-      _mm512_mask_storeu_pd(az + j, k, _mm512_fnmadd_pd(fj, dz, _mm512_maskz_loadu_pd(k, az + j)));
-      _mm512_mask_storeu_pd(phi + j, k, _mm512_fnmadd_pd(mi, inv, _mm512_maskz_loadu_pd(k, phi + j)));
-    }
-    add_sums(i, lane_sums4(sx, sy, sz, sp));
-  }
-}
-#else
-void pair_block(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                const double* __restrict m, std::size_t a0, std::size_t a1, std::size_t b0,
-                std::size_t b1, double eps2, double* __restrict ax, double* __restrict ay,
-                double* __restrict az, double* __restrict phi) {
-  for (std::size_t i = a0; i < a1; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i], mi = m[i];
-    double sx = 0, sy = 0, sz = 0, sp = 0;
-#pragma omp simd reduction(+ : sx, sy, sz, sp)
-    for (std::size_t j = b0; j < b1; ++j) {
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz + eps2);
-      const double inv3 = inv * inv * inv;
-      const double fi = m[j] * inv3, fj = mi * inv3;
-      sx += fi * dx;
-      sy += fi * dy;
-      sz += fi * dz;
-      sp += m[j] * inv;
-      ax[j] -= fj * dx;
-      ay[j] -= fj * dy;
-      az[j] -= fj * dz;
-      phi[j] -= mi * inv;
-    }
-    ax[i] += sx;
-    ay[i] += sy;
-    az[i] += sz;
-    phi[i] -= sp;
-  }
-}
-#endif
-
 // All pairs inside [a0, a1): the mutual loop over j > i for each i.
 void self_block(const double* x, const double* y, const double* z, const double* m, std::size_t a0,
                 std::size_t a1, double eps2, double* ax, double* ay, double* az, double* phi) {
   for (std::size_t i = a0; i + 1 < a1; ++i)
-    pair_block(x, y, z, m, i, i + 1, i + 1, a1, eps2, ax, ay, az, phi);
+    mutual_pairs(x, y, z, m, i, i + 1, i + 1, a1, eps2, ax, ay, az, phi);
 }
 
 // What the walk reads of a cell to decide an interaction, in one 64-byte line (the walk's time
@@ -241,57 +103,33 @@ struct ChildVerdicts {
 
 void judge_children(const CellColumns& t, std::uint32_t first, std::uint32_t count,
                     const WalkCell& o, unsigned direct_limit, double eps2, ChildVerdicts& v) {
-#if defined(__AVX512F__)
-  const __mmask8 k = __mmask8((1u << count) - 1);
-  const auto load = [&](const std::vector<double>& c) { return _mm512_maskz_loadu_pd(k, c.data() + first); };
-  const __m512d dx = _mm512_sub_pd(load(t.x), _mm512_set1_pd(o.x));
-  const __m512d dy = _mm512_sub_pd(load(t.y), _mm512_set1_pd(o.y));
-  const __m512d dz = _mm512_sub_pd(load(t.z), _mm512_set1_pd(o.z));
-  const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
-  // (maskz_max: GCC 12 warns about the unmasked form)
-  const __m512d reach = _mm512_mul_pd(
-      _mm512_add_pd(load(t.r_max), _mm512_set1_pd(o.r_max)),
-      _mm512_maskz_max_pd(0xff, load(t.inverse_theta), _mm512_set1_pd(o.inverse_theta)));
-  const __mmask8 whole = _mm512_mask_cmp_pd_mask(k, _mm512_mul_pd(reach, reach), d2, _CMP_LT_OQ);
-  __mmask8 direct = _mm512_mask_cmp_pd_mask(
-      k, _mm512_mul_pd(load(t.count), _mm512_set1_pd(o.count())), _mm512_set1_pd(direct_limit), _CMP_LE_OQ);
-  if (o.is_leaf()) direct |= _mm512_mask_cmp_pd_mask(k, load(t.leaf), _mm512_set1_pd(0.5), _CMP_GT_OQ);
+  using D = simd::Double8;
+  const simd::Mask k = simd::first_lanes(count);
+  const auto load = [&](const std::vector<double>& c) { return D::load(k, c.data() + first); };
+  const D dx = load(t.x) - D::broadcast(o.x), dy = load(t.y) - D::broadcast(o.y);
+  const D dz = load(t.z) - D::broadcast(o.z);
+  const D d2 = fma(dx, dx, fma(dy, dy, dz * dz));
+  const D reach = (load(t.r_max) + D::broadcast(o.r_max)) *
+                  max(load(t.inverse_theta), D::broadcast(o.inverse_theta));
+  const simd::Mask whole = less(reach * reach, d2, k);
+  simd::Mask direct =
+      less_equal(load(t.count) * D::broadcast(o.count()), D::broadcast(direct_limit), k);
+  if (o.is_leaf()) direct |= greater(load(t.leaf), D::broadcast(0.5), k);
   v.whole = whole;
   v.direct = static_cast<std::uint32_t>(direct & ~whole & k);
   if (whole == 0) return;
-  const __m512d inv = inverse_sqrt(_mm512_add_pd(d2, _mm512_set1_pd(eps2)));
-  const __m512d inv2 = _mm512_mul_pd(inv, inv);
-  const __m512d g1 = _mm512_sub_pd(_mm512_setzero_pd(), _mm512_mul_pd(inv, inv2));  // -R^-3
-  const __m512d g2 = _mm512_mul_pd(_mm512_set1_pd(-3.0), _mm512_mul_pd(g1, inv2));   //  3 R^-5
-  const __m512d g3 = _mm512_mul_pd(_mm512_set1_pd(-5.0), _mm512_mul_pd(g2, inv2));   // -15 R^-7
-  _mm512_store_pd(v.x, dx);
-  _mm512_store_pd(v.y, dy);
-  _mm512_store_pd(v.z, dz);
-  _mm512_store_pd(v.g0, inv);
-  _mm512_store_pd(v.g1, g1);
-  _mm512_store_pd(v.g2, g2);
-  _mm512_store_pd(v.g3, g3);
-#else
-  v.whole = v.direct = 0;
-  for (std::uint32_t j = 0; j < count; ++j) {
-    const std::uint32_t c = first + j;
-    const Vec3 d(t.x[c] - o.x, t.y[c] - o.y, t.z[c] - o.z);
-    const double reach = (t.r_max[c] + o.r_max) * std::max(t.inverse_theta[c], o.inverse_theta);
-    if (reach * reach < d.squaredNorm()) {
-      v.whole |= 1u << j;
-      const GreensDerivatives g = greens_derivatives(d, eps2);
-      v.x[j] = d.x();
-      v.y[j] = d.y();
-      v.z[j] = d.z();
-      v.g0[j] = g.g0;
-      v.g1[j] = g.g1;
-      v.g2[j] = g.g2;
-      v.g3[j] = g.g3;
-    } else if ((t.leaf[c] > 0.5 && o.is_leaf()) || t.count[c] * o.count() <= direct_limit) {
-      v.direct |= 1u << j;
-    }
-  }
-#endif
+  const D inv = inverse_sqrt(d2 + D::broadcast(eps2));
+  const D inv2 = inv * inv;
+  const D g1 = D::zero() - inv * inv2;           // -R^-3
+  const D g2 = D::broadcast(-3.0) * (g1 * inv2);  //  3 R^-5
+  const D g3 = D::broadcast(-5.0) * (g2 * inv2);  // -15 R^-7
+  dx.store(v.x);
+  dy.store(v.y);
+  dz.store(v.z);
+  inv.store(v.g0);
+  g1.store(v.g1);
+  g2.store(v.g2);
+  g3.store(v.g3);
 }
 
 // The walk's copy of the particles (separate coordinate arrays, so the direct sums vectorise)
@@ -468,7 +306,7 @@ class DualWalk {
       std::swap(a0, b0);
       std::swap(a1, b1);
     }
-    pair_block(x_.data(), y_.data(), z_.data(), m_.data(), a0, a1, b0, b1, eps2_, acc.ax.data(),
+    mutual_pairs(x_.data(), y_.data(), z_.data(), m_.data(), a0, a1, b0, b1, eps2_, acc.ax.data(),
                acc.ay.data(), acc.az.data(), acc.phi.data());
     acc.interactions += 2.0 * (a1 - a0) * (b1 - b0);
     acc.particle_pairs += double(a1 - a0) * (b1 - b0);

@@ -18,9 +18,9 @@ struct FmmSettings {
   //   theta^5 / (1 - theta)^2 = theta_0^5 / (1 - theta_0)^2 (M / M_total)^(-1/3):
   // theta_0 for a cell holding all the mass, larger for lighter cells, so the errors from the
   // few massive cells, which dominate every particle's force, stay small while the many light
-  // ones are cheap. Smaller theta_0: more accurate and slower. The default gives an rms
-  // relative force error of 1.31e-3 for a Plummer sphere of 10^6 particles (0.35 gave 1.44e-3,
-  // over issue 3's 1.4e-3; see sim/gravity/README.md).
+  // ones are cheap. Smaller theta_0: more accurate and slower. The default is about the
+  // largest that keeps the rms relative force error of a Plummer sphere of 10^6 particles
+  // within 1.4e-3 (sim/gravity/README.md).
   double theta = 0.34;
   // Pairs of cells with N_A N_B at most this that fail the criterion are summed directly
   // instead of being split further (cheaper than several cell-cell terms).

@@ -27,12 +27,11 @@ struct Workspace {
 
 // With block steps the forces of a few active particles are wanted, which the cell-cell method
 // cannot give for less than all of them. An fmm scene's active subsets are therefore summed with
-// Barnes-Hut's walk for the groups holding them, at an opening angle as accurate as the fmm's
-// default: on the impact set of `sphlab bench gravity` (3e4 particles), rms force error 1.1e-3
-// against fmm's 1.8e-3, and 0.28 s against 0.34 s for all particles on two cores, so the walk
-// costs less at every active fraction; the full cell-cell method is kept for the steps where
-// every particle is active, for its exact momentum conservation.
-inline constexpr BarnesHutSettings subset_walk{0.7, true, 32};
+// Barnes-Hut's walk for the groups holding them, at an opening angle at least as accurate as the
+// fmm's default and cheaper than the cell-cell method even with every particle active (so at
+// every active fraction; sim/gravity/README.md has the figures). The full cell-cell method is
+// kept for the steps where every particle is active, for its exact momentum conservation.
+inline constexpr BarnesHutSettings subset_walk{.theta = 0.7, .quadrupole = true, .group_size = 32};
 
 // Self-gravity of the particles with the chosen method. Arrays in the tree's order (the tree must
 // be built over these positions; direct summation ignores it). Adds to `acceleration`,

@@ -1,14 +1,11 @@
 #pragma once
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
 #include <array>
 #include <cmath>
 #include <span>
 #include <vector>
 
+#include "sim/core/simd.hpp"
 #include "sim/core/vec.hpp"
 #include "sim/tree/octree.hpp"
 
@@ -60,24 +57,11 @@ struct GreensDerivatives {
   Vec3 x;
 };
 
-// 1 / sqrt(r2): with AVX-512 from the hardware's 14-bit estimate and two Newton steps,
-// y <- y (3/2 - r2 y^2 / 2), to double precision (as the vectorised pair sums do) in a fraction
-// of the latency of a square root and a division, which the tree walks wait on.
-inline double inverse_sqrt(double r2) {
-#if defined(__AVX512F__)
-  const __m128d v = _mm_set_sd(r2);
-  double y = _mm_cvtsd_f64(_mm_maskz_rsqrt14_sd(1, v, v));
-  const double h = 0.5 * r2;
-  y *= 1.5 - h * y * y;
-  return y * (1.5 - h * y * y);
-#else
-  return 1.0 / std::sqrt(r2);
-#endif
-}
-
+// The inverse distance from simd's scalar inverse_sqrt: to double precision in a fraction of the
+// latency of a square root and a division, which the tree walks wait on.
 inline GreensDerivatives greens_derivatives(const Vec3& x, double eps2) {
   const double r2 = x.squaredNorm() + eps2;
-  const double inv = inverse_sqrt(r2);
+  const double inv = simd::inverse_sqrt(r2);
   const double inv2 = inv * inv;
   const double g1 = -inv * inv2;
   return {inv, g1, -3.0 * g1 * inv2, -5.0 * (-3.0 * g1 * inv2) * inv2, x};

@@ -1,11 +1,8 @@
 #include "sim/core/parallel.hpp"
+#include "sim/core/simd.hpp"
 #include "sim/tree/neighbours.hpp"
 
 #include <omp.h>
-
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
 #include <algorithm>
 #include <numeric>
@@ -51,8 +48,8 @@ std::vector<double> cell_max_smoothing_length(const Octree& tree,
 
 // The search works on the largest cells of at most this many particles, not on the octree's
 // leaves (at most 32, which suits gravity): one walk then serves twice the particles and each
-// particle tests half as many candidate ranges. Measured at 1e6 particles and 57 neighbours,
-// leaves of 16, 32, 64, 128, 256 took 0.66, 0.45, 0.24-0.27, 0.27, 0.35 s.
+// particle tests half as many candidate ranges; larger cells would test more distances than
+// the walks they save are worth (the sizes measured: sim/gravity/README.md).
 constexpr std::uint32_t search_cell_size = 64;
 
 bool is_search_cell(const Octree::Node& node) {
@@ -80,44 +77,39 @@ std::vector<std::uint32_t> search_cells(const Octree& tree) {
 namespace {
 
 // Appends to `out` every j in [begin, end), j != i, with |x_j - x_i| <= max(h_i, h_j); returns
-// the new end. `out` must have room for end - begin + scan_slack more entries.
-constexpr std::size_t scan_slack = 8;  // the SIMD form stores eight lanes whatever it keeps
-#if defined(__AVX512F__) && defined(__AVX512VL__)
+// the new end. `out` must have room for end - begin + scan_slack more entries: with AVX-512 each
+// batch of eight candidates is compressed in a register and stored whole (compressing to memory
+// is microcoded on AMD's cores), so the lanes past the count land beyond it, where the next
+// store overwrites them or the pool's slack takes them. With the portable lanes a plain loop,
+// which took a sixth less than the emulated lanes on AVX2.
+constexpr std::size_t scan_slack = 8;
 std::uint32_t* scan_range(const double* x, const double* y, const double* z, const double* h,
                           std::uint32_t begin, std::uint32_t end, std::uint32_t i, std::uint32_t* out) {
-  const __m512d xi = _mm512_set1_pd(x[i]), yi = _mm512_set1_pd(y[i]), zi = _mm512_set1_pd(z[i]);
-  const __m512d hi = _mm512_set1_pd(h[i]);
-  const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
-  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+#if defined(SPHLAB_SIMD_LANES_AVX512)
+  using D = simd::Double8;
+  const D xi = D::broadcast(x[i]), yi = D::broadcast(y[i]), zi = D::broadcast(z[i]);
+  const D hi = D::broadcast(h[i]);
+  const simd::Index8 self = simd::Index8::broadcast(i);
   for (std::uint32_t j = begin; j < end; j += 8) {
-    const __mmask8 valid = end - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (end - j)) - 1);
-    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, x + j), xi);
-    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, y + j), yi);
-    const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, z + j), zi);
-    const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
-    const __m512d hij = _mm512_maskz_max_pd(__mmask8(0xff), hi, _mm512_maskz_loadu_pd(valid, h + j));
-    const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
-    const __mmask8 near = _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_pd(hij, hij), _CMP_LE_OQ) &
-                          _mm256_cmpneq_epi32_mask(index, self);
-    // Compressed in a register and stored whole: the compress-to-memory form is microcoded on
-    // AMD cores and took a fifth of the search. The lanes past the count are overwritten by the
-    // next store or lie in the pool's slack.
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(near, index));
-    out += __builtin_popcount(near);
+    const simd::Mask valid = simd::first_lanes(end - j);
+    const D dx = D::load(valid, x + j) - xi, dy = D::load(valid, y + j) - yi;
+    const D dz = D::load(valid, z + j) - zi;
+    const D d2 = fma(dx, dx, fma(dy, dy, dz * dz));
+    const D hij = max(hi, D::load(valid, h + j));
+    const simd::Index8 index = simd::Index8::sequence(j);
+    const simd::Mask near = less_equal(d2, hij * hij, valid) & not_equal(index, self);
+    compress(near, index).store(out);
+    out += simd::lane_count(near);
   }
-  return out;
-}
 #else
-std::uint32_t* scan_range(const double* x, const double* y, const double* z, const double* h,
-                          std::uint32_t begin, std::uint32_t end, std::uint32_t i, std::uint32_t* out) {
   for (std::uint32_t j = begin; j < end; ++j) {
     const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
     const double hij = std::max(h[i], h[j]);
     if (dx * dx + dy * dy + dz * dz <= hij * hij && j != i) *out++ = j;
   }
+#endif
   return out;
 }
-#endif
 
 }  // namespace
 

@@ -5,11 +5,10 @@
 #include <random>
 
 #include "random_sets.hpp"
-#include "sim/gravity/direct_kernels.hpp"
+#include "sim/core/simd.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/gravity/multipoles.hpp"
 #include "sim/ic/distributions.hpp"
-#include "sim/run/simulation.hpp"
 
 namespace sphlab::gravity {
 namespace {
@@ -59,31 +58,41 @@ double momentum_violation(const Field& f, const Particles& p) {
   return net.norm() / scale;
 }
 
-// The vector inverse square roots hold the accuracy their comments state, over squared
-// distances from 1e-12 to 1e12 (log-uniform): the full form to a few units in the last place
-// (two Newton steps from 14 bits: 1.5 (1.5 2^-14^2)^2 = 5e-17, plus rounding), the near-field
-// form below 6e-13 (5 e^3 / 16 with |e| <= 2^-13 + 2^-28).
-TEST(Gravity, InverseSquareRootsMeetTheirStatedAccuracy) {
-#if defined(__AVX512F__)
+// The inverse square roots of each lane implementation (and the scalar one) hold the accuracy
+// their comments state, over squared distances from 1e-12 to 1e12 (log-uniform): the full
+// form to a few units in the last place (AVX-512: two Newton steps from 14 bits,
+// 1.5 (1.5 2^-14^2)^2 = 5e-17, plus rounding; portable: a correctly rounded square root and
+// division), the near-field form below 6e-13 (AVX-512: 5 e^3 / 16 with |e| <= 2^-13 + 2^-28).
+template <class D>
+void expect_stated_inverse_sqrt_accuracy(double (*scalar)(double), bool from_estimate) {
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> exponent(-12.0, 12.0);
-  double worst_full = 0, worst_near = 0;
+  double worst_full = 0, worst_near = 0, worst_scalar = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    alignas(64) double r2[8], full[8], near[8];
+    double r2[8], full[8], near[8];
     for (double& v : r2) v = std::pow(10.0, exponent(random));
-    _mm512_store_pd(full, inverse_sqrt(_mm512_load_pd(r2)));
-    _mm512_store_pd(near, inverse_sqrt_6e13(_mm512_load_pd(r2)));
+    inverse_sqrt(D::load(r2)).store(full);
+    inverse_sqrt_6e13(D::load(r2)).store(near);
     for (int l = 0; l < 8; ++l) {
       const long double exact = 1.0L / std::sqrt(static_cast<long double>(r2[l]));
-      worst_full = std::max(worst_full, static_cast<double>(std::abs(full[l] - exact) / exact));
-      worst_near = std::max(worst_near, static_cast<double>(std::abs(near[l] - exact) / exact));
+      const auto error = [&](double y) { return static_cast<double>(std::abs(y - exact) / exact); };
+      worst_full = std::max(worst_full, error(full[l]));
+      worst_near = std::max(worst_near, error(near[l]));
+      worst_scalar = std::max(worst_scalar, error(scalar(r2[l])));
     }
   }
   EXPECT_LT(worst_full, 4e-16);
+  EXPECT_LT(worst_scalar, 4e-16);
   EXPECT_LT(worst_near, 6e-13);
-  EXPECT_GT(worst_near, 1e-15);  // the near form really is the cheaper, shorter one
-#else
-  GTEST_SKIP() << "the vector forms exist only with AVX-512";
+  if (from_estimate) {
+    EXPECT_GT(worst_near, 1e-15);  // the near form really is the shorter one
+  }
+}
+
+TEST(Gravity, InverseSquareRootsMeetTheirStatedAccuracy) {
+  expect_stated_inverse_sqrt_accuracy<simd::portable::Double8>(simd::portable::inverse_sqrt, false);
+#if defined(SPHLAB_SIMD_HAVE_AVX512)
+  expect_stated_inverse_sqrt_accuracy<simd::avx512::Double8>(simd::avx512::inverse_sqrt, true);
 #endif
 }
 
@@ -150,7 +159,7 @@ TEST(Gravity, CellMomentsEqualDirectSums) {
 TEST(Gravity, BarnesHutAtTinyThetaEqualsDirect) {
   const SortedSet s = sorted(ic::plummer_sphere(2000, 3));
   const Field exact = field(DirectSettings{}, s);
-  const Field bh = field(BarnesHutSettings{1e-6, true}, s);
+  const Field bh = field(BarnesHutSettings{.theta = 1e-6, .quadrupole = true}, s);
   // Every cell is opened: the same pair sums in another order, so round-off (~1e-15).
   EXPECT_LT(rms_relative_error(bh, exact), 1e-13);
 }
@@ -160,8 +169,9 @@ TEST(Gravity, ErrorsFallAsAccuracyTightens) {
   const Field exact = field(DirectSettings{}, s);
   double previous_bh = 1, previous_fmm = 1;
   for (double theta : {0.8, 0.5, 0.3}) {
-    const double bh = rms_relative_error(field(BarnesHutSettings{theta, true}, s), exact);
-    const double fmm = rms_relative_error(field(FmmSettings{theta}, s), exact);
+    const double bh =
+        rms_relative_error(field(BarnesHutSettings{.theta = theta, .quadrupole = true}, s), exact);
+    const double fmm = rms_relative_error(field(FmmSettings{.theta = theta}, s), exact);
     EXPECT_LT(bh, previous_bh) << theta;
     EXPECT_LT(fmm, previous_fmm) << theta;
     previous_bh = bh;
@@ -175,8 +185,10 @@ TEST(Gravity, ErrorsFallAsAccuracyTightens) {
 TEST(Gravity, QuadrupoleImprovesBarnesHut) {
   const SortedSet s = sorted(ic::plummer_sphere(5000, 5));
   const Field exact = field(DirectSettings{}, s);
-  const double monopole = rms_relative_error(field(BarnesHutSettings{0.5, false}, s), exact);
-  const double quadrupole = rms_relative_error(field(BarnesHutSettings{0.5, true}, s), exact);
+  const double monopole =
+      rms_relative_error(field(BarnesHutSettings{.theta = 0.5, .quadrupole = false}, s), exact);
+  const double quadrupole =
+      rms_relative_error(field(BarnesHutSettings{.theta = 0.5, .quadrupole = true}, s), exact);
   EXPECT_LT(quadrupole, 0.5 * monopole);
 }
 
@@ -186,19 +198,21 @@ TEST(Gravity, FmmConservesMomentumToRoundOff) {
   for (const bool clustered : {false, true}) {
     const SortedSet s = sorted(testing::random_cloud(20000, 6, clustered));
     for (double theta : {0.3, 0.6, 1.0}) {
-      const Field f = field(FmmSettings{theta}, s);
+      const Field f = field(FmmSettings{.theta = theta}, s);
       EXPECT_LT(momentum_violation(f, s.particles), 1e-13) << clustered << " " << theta;
     }
   }
   const SortedSet plummer = sorted(ic::plummer_sphere(20000, 7));
-  EXPECT_LT(momentum_violation(field(FmmSettings{0.5}, plummer), plummer.particles), 1e-13);
+  EXPECT_LT(momentum_violation(field(FmmSettings{.theta = 0.5}, plummer), plummer.particles),
+            1e-13);
 }
 
 TEST(Gravity, BarnesHutDoesNotConserveMomentum) {
   // Thesis §10.4: the particle-cell approximation is not symmetric. Measured ~1e-4 here; the
   // check only says it is far above round-off, as the thesis found.
   const SortedSet s = sorted(ic::plummer_sphere(20000, 8));
-  EXPECT_GT(momentum_violation(field(BarnesHutSettings{0.5, false}, s), s.particles), 1e-7);
+  const Field monopole = field(BarnesHutSettings{.theta = 0.5, .quadrupole = false}, s);
+  EXPECT_GT(momentum_violation(monopole, s.particles), 1e-7);
 }
 
 TEST(Gravity, PotentialIsMoreAccurateThanForce) {
@@ -207,7 +221,7 @@ TEST(Gravity, PotentialIsMoreAccurateThanForce) {
   const SortedSet s = sorted(ic::plummer_sphere(5000, 9));
   const Field exact = field(DirectSettings{}, s);
   for (double theta : {0.3, 0.6}) {
-    const Field fmm = field(FmmSettings{theta}, s);
+    const Field fmm = field(FmmSettings{.theta = theta}, s);
     double sum = 0;
     for (std::size_t i = 0; i < exact.potential.size(); ++i)
       sum += std::pow(fmm.potential[i] / exact.potential[i] - 1, 2);
