@@ -51,6 +51,20 @@ PartialTextFile::PartialTextFile(std::filesystem::path destination, std::string_
   std::fwrite(header.data(), 1, header.size(), file_);
 }
 
+std::string PartialTextFile::text_so_far() {
+  if (file_ == nullptr || std::ferror(file_) != 0 || std::fflush(file_) != 0)
+    throw std::runtime_error("cannot write " + partial_.destination().string() + ": " +
+                             (file_ == nullptr ? "already closed" : errno_message()));
+  std::FILE* in = std::fopen(partial_.path().c_str(), "rb");
+  if (in == nullptr)
+    throw std::runtime_error("cannot read back " + partial_.path().string() + ": " + errno_message());
+  std::string text;
+  char buffer[1 << 16];
+  for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, in)) > 0;) text.append(buffer, got);
+  std::fclose(in);
+  return text;
+}
+
 PartialTextFile::~PartialTextFile() {
   if (file_ != nullptr) std::fclose(file_);
 }

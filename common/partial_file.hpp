@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace sphlab {
@@ -45,6 +46,9 @@ class PartialTextFile {
   PartialTextFile& operator=(const PartialTextFile&) = delete;
 
   std::FILE* get() const { return file_; }
+  // Everything written so far (flushed first): what a checkpoint keeps of the file, to start
+  // the file of a resumed run with. Throws std::runtime_error naming the file if a write failed.
+  std::string text_so_far();
   // Flushes the file to the disk and renames it; throws std::runtime_error naming the file and
   // the reason if any write failed (a full disk), and the partial file is then removed.
   void commit();

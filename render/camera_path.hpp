@@ -56,6 +56,17 @@ class FollowSmoother {
   // The smoothed point at `time` (seconds, not decreasing between calls).
   std::array<double, 3> update(const std::array<double, 3>& target, double time);
 
+  // What the smoothing remembers: a run continued from a checkpoint carries it on.
+  struct State {
+    std::optional<std::array<double, 3>> smoothed;
+    double last_time = 0;
+  };
+  State state() const { return {smoothed_, last_time_}; }
+  void restore(const State& state) {
+    smoothed_ = state.smoothed;
+    last_time_ = state.last_time;
+  }
+
  private:
   double time_constant_;
   std::optional<std::array<double, 3>> smoothed_;

@@ -12,6 +12,8 @@ target_link_libraries(sphlab_run_support PUBLIC sphlab_common PRIVATE fmt::fmt O
 add_executable(sphlab
   main.cpp
   run_command.cpp
+  resume.cpp
+  stop_signals.cpp
   bench_command.cpp
   bench_gravity.cpp
   bench_timesteps.cpp

@@ -49,6 +49,15 @@ std::optional<render::FramePreset> to_render(RenderSpec::Preset preset) {
 
 }  // namespace
 
+std::optional<render::FollowSmoother::State> FrameViews::follow_state() const {
+  if (!follow_) return std::nullopt;
+  return follow_->state();
+}
+
+void FrameViews::restore_follow_state(const render::FollowSmoother::State& state) {
+  if (follow_) follow_->restore(state);
+}
+
 render::Camera to_render_camera(const CameraSpec& camera) {
   return {to_array(camera.position), to_array(camera.target), to_array(camera.up), camera.fov_deg};
 }

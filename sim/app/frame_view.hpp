@@ -22,6 +22,10 @@ class FrameViews {
 
   render::FrameView view(const Simulation& sim);
 
+  // The camera's smoothing of a followed body: a run continued from a checkpoint carries it on.
+  std::optional<render::FollowSmoother::State> follow_state() const;
+  void restore_follow_state(const render::FollowSmoother::State& state);
+
  private:
   double colour_value(const Particles& gas, std::size_t i) const;
 

@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Simulate a scene and render it to DIR/<scene>.mp4");
   run->add_option("scene", run_options.scene, "Scene file (TOML), e.g. scenes/roche.toml")
       ->required();
+  run->add_option("--resume", run_options.resume,
+                  "Continue the run in DIR from its checkpoint (the scene must be the one it ran)")
+      ->check(folder_name);
   run->add_option("--out", run_options.out, "Output folder (default: output/<scene name>/)")
       ->check(folder_name);
   run->add_option("--set", run_options.overrides,
@@ -66,6 +69,16 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("--frames", run_options.frames, "Also write every frame as PNG to DIR/frames/");
+  sphlab::app::RunOptions resume_options;
+  CLI::App* resume = app.add_subcommand(
+      "resume", "Continue a stopped or killed run from DIR/checkpoint/ (its scene as it ran)");
+  resume->add_option("folder", resume_options.resume, "The run's output folder")
+      ->required()
+      ->check(folder_name);
+  resume->add_option("--set", resume_options.overrides,
+                     "Override a scene key (only output.checkpoint_minutes may differ)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sphlab::app::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand(
       "validate", "Run the validation cases; write DIR/report.html, report.json and junit.xml");
@@ -110,7 +123,15 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return sphlab::app::run_command(run_options);
+    if (*run) {
+      if (run_options.resume && run_options.out && *run_options.out != *run_options.resume) {
+        fmt::print(stderr, "sphlab: error: --out and --resume name different folders; a resumed "
+                           "run writes into the folder it continues\n");
+        return 2;
+      }
+      return sphlab::app::run_command(run_options);
+    }
+    if (*resume) return sphlab::app::run_command(resume_options);
     if (*export_snapshot) return sphlab::app::export_command(export_options);
     if (*validate) {
       validate_options.adapt_threads = threads == 0;

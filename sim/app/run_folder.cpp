@@ -7,9 +7,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <ctime>
 #include <system_error>
+#include <thread>
 
 #include "common/text.hpp"
 
@@ -75,6 +77,24 @@ void remove_empty_folders(const fs::path& folder) {
 
 }  // namespace
 
+namespace {
+
+// A run that has just been killed holds its lock until the kernel has finished ending it, a
+// moment after its parent sees it go; a run started at once after it (a resume) waits that
+// moment rather than refusing. Longer than that, the folder is someone's.
+constexpr auto lock_grace = std::chrono::milliseconds(1500);
+
+bool lock_soon(int fd) {
+  const auto give_up = std::chrono::steady_clock::now() + lock_grace;
+  while (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK || std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+}  // namespace
+
 RunFolder::RunFolder(fs::path folder) : folder_(std::move(folder)) {
   if (folder_.empty()) throw FolderError("output folder: expected a folder name, got an empty one");
   if (!folder_.has_filename()) folder_ = folder_.parent_path();  // "out/" is "out"
@@ -113,7 +133,7 @@ RunFolder::RunFolder(fs::path folder) : folder_(std::move(folder)) {
         ::close(fd);
         throw FolderError(fmt::format("{}: {} in it is not a lock file", name, lock_name));
       }
-      if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      if (!lock_soon(fd)) {
         const int why = errno;
         const std::string holder = read_holder(fd);
         ::close(fd);
@@ -143,9 +163,24 @@ RunFolder::RunFolder(fs::path folder) : folder_(std::move(folder)) {
         ::pwrite(lock_fd_, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size()))
       throw FolderError(fmt::format("{}: cannot write its lock file {}: {}", name, lock_name,
                                     std::strerror(errno)));
+    remove_stale_partials();
   } catch (...) {
     release();  // the constructor did not finish, so the destructor will not run
     throw;
+  }
+}
+
+// With the lock held no other run writes here, so every partial file in the folder and its
+// subfolders is a temporary some run was killed (SIGKILL, a power cut) before removing.
+void RunFolder::remove_stale_partials() const {
+  std::error_code error;
+  for (fs::recursive_directory_iterator it(folder_, error), end; !error && it != end;
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (it.depth() > 1) it.disable_recursion_pending();
+    if (name.size() > 9 && name.front() == '.' && name.ends_with(".partial") &&
+        it->is_regular_file(error))
+      fs::remove(it->path(), error);
   }
 }
 

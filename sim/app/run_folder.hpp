@@ -26,6 +26,7 @@ class RunFolder {
   // Creates `folder` (and missing parents) and locks it. Throws FolderError with one sentence
   // naming the folder: an empty name, something in the way that is not a folder, a folder that
   // cannot be created or locked, or one held by another run (its pid, host and start time).
+  // Once locked, removes the partial files a killed run left in it (common/partial_file.hpp).
   explicit RunFolder(std::filesystem::path folder);
   // Releases the lock and removes its file, then the folders this run created if they hold no
   // files (a run that failed before writing anything leaves nothing behind).
@@ -37,6 +38,7 @@ class RunFolder {
 
  private:
   void release();
+  void remove_stale_partials() const;
 
   std::filesystem::path folder_;
   std::vector<std::filesystem::path> created_;  // outermost first

@@ -2,27 +2,15 @@
 #include "sim/core/particles.hpp"
 
 #include <cassert>
-#include <tuple>
 #include <type_traits>
 
 namespace sphlab {
 
 namespace {
 
-// Every per-particle array, once: adding a field to Particles means adding it here.
-constexpr auto fields = std::make_tuple(
-    &Particles::position, &Particles::velocity, &Particles::internal_energy, &Particles::mass,
-    &Particles::smoothing_length, &Particles::acceleration, &Particles::previous_acceleration,
-    &Particles::internal_energy_rate, &Particles::previous_internal_energy_rate,
-    &Particles::velocity_correction, &Particles::energy_correction, &Particles::density,
-    &Particles::pressure, &Particles::sound_speed, &Particles::velocity_divergence,
-    &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::time_step,
-    &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
-    &Particles::body);
-
 template <class Fn>
 void for_each_field(Fn&& fn) {
-  std::apply([&](auto... member) { (fn(member), ...); }, fields);
+  std::apply([&](auto... member) { (fn(member), ...); }, particle_fields);
 }
 
 template <class T>

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sim/core/vec.hpp"
@@ -59,6 +60,18 @@ struct Particles {
   // Removes the particles whose flag is set, keeping the order of the rest.
   void remove_if(const std::vector<char>& flag);
 };
+
+// Every per-particle array of Particles, once: resizing, permuting, appending, removing and
+// checkpoints go through this list, so a field added to Particles and here is handled by all.
+inline constexpr auto particle_fields = std::make_tuple(
+    &Particles::position, &Particles::velocity, &Particles::internal_energy, &Particles::mass,
+    &Particles::smoothing_length, &Particles::acceleration, &Particles::previous_acceleration,
+    &Particles::internal_energy_rate, &Particles::previous_internal_energy_rate,
+    &Particles::velocity_correction, &Particles::energy_correction, &Particles::density,
+    &Particles::pressure, &Particles::sound_speed, &Particles::velocity_divergence,
+    &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::time_step,
+    &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
+    &Particles::body);
 
 // A gravitating point: a planet, or a sink. It feels and exerts gravity, no pressure, and may
 // absorb gas that reaches its accretion radius (sinks/accretion.hpp): a planet everything that

@@ -6,6 +6,7 @@ add_library(sphlab_io STATIC
   snapshot.cpp
   snapshot_series.cpp
   export.cpp
+  checkpoint.cpp
 )
 target_include_directories(sphlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_io PUBLIC sphlab_sim hdf5::hdf5 fmt::fmt)

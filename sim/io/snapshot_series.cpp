@@ -49,4 +49,13 @@ void SnapshotSeries::on_output(const Simulation& sim, int output, bool last) {
   next_due_ = start_ + (std::floor(elapsed + due_tolerance) + 1) * interval_;
 }
 
+void SnapshotSeries::resume(const Progress& p) {
+  next_due_ = p.next_due;
+  last_output_ = p.last_output;
+  written_ = p.written;
+  bytes_ = p.bytes;
+  seconds_ = p.seconds;
+  run_.point_id_base = p.point_id_base;
+}
+
 }  // namespace sphlab::io

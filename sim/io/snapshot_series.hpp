@@ -24,6 +24,21 @@ class SnapshotSeries {
   // `last` (the run's final state) when this output has none yet.
   void on_output(const Simulation& sim, int output, bool last = false);
 
+  // Where the series stands: what a checkpoint keeps, so that a resumed run numbers and times
+  // its snapshots as the uninterrupted run would.
+  struct Progress {
+    double next_due = 0;  // s
+    int last_output = -1;
+    int written = 0;
+    std::uintmax_t bytes = 0;
+    double seconds = 0;
+    std::uint64_t point_id_base = 0;  // fixed by the gas of the run's start (SnapshotRun)
+  };
+  Progress progress() const {
+    return {next_due_, last_output_, written_, bytes_, seconds_, run_.point_id_base};
+  }
+  void resume(const Progress& p);
+
   const std::filesystem::path& folder() const { return folder_; }
   int written() const { return written_; }
   std::uintmax_t bytes() const { return bytes_; }    // of the HDF5 files

@@ -5,10 +5,16 @@
 
 namespace sphlab {
 
-DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path path)
-    : file_(std::move(path),
-            "t,dt,steps,particles,E_kin,E_int,E_pot,E_tot,p_x,p_y,p_z,L_x,L_y,L_z,"
-            "E_accreted,mean_neighbours,h_min,h_max,rho_max\n") {}
+namespace {
+constexpr std::string_view header =
+    "t,dt,steps,particles,E_kin,E_int,E_pot,E_tot,p_x,p_y,p_z,L_x,L_y,L_z,"
+    "E_accreted,mean_neighbours,h_min,h_max,rho_max\n";
+}  // namespace
+
+DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path path) : file_(std::move(path), header) {}
+
+DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path path, std::string_view written_before)
+    : file_(std::move(path), written_before) {}
 
 void DiagnosticsCsv::write(const Diagnostics& d, long steps, std::size_t particles) {
   std::fprintf(file_.get(),

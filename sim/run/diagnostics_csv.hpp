@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "common/partial_file.hpp"
 #include "sim/run/simulation.hpp"
@@ -15,9 +17,12 @@ namespace sphlab {
 class DiagnosticsCsv {
  public:
   explicit DiagnosticsCsv(std::filesystem::path path);
+  // A resumed run's file: what the interrupted run had written (its checkpoint's copy).
+  DiagnosticsCsv(std::filesystem::path path, std::string_view written_before);
 
   void write(const Diagnostics& d, long steps, std::size_t particles);
   void commit() { file_.commit(); }
+  std::string text_so_far() { return file_.text_so_far(); }
 
  private:
   PartialTextFile file_;

@@ -46,12 +46,13 @@ std::string unhealthy(const Diagnostics& now, const Diagnostics& first, bool syn
 }  // namespace
 
 DriveOutcome drive(Simulation& sim, const Schedule& schedule, const HealthLimits& limits,
-                   const Observer& observer) {
+                   const Observer& observer, const DriveResume* resume) {
   const Stopwatch clock;
   DriveOutcome outcome;
-  outcome.first = outcome.last = sim.diagnostics();
+  outcome.first = resume ? resume->first : sim.diagnostics();
+  outcome.last = resume ? resume->last : outcome.first;
   const long steps_before = sim.steps();
-  const double first_dt = sim.smallest_step();
+  const double first_dt = resume ? resume->first_step : sim.smallest_step();
   auto output = [&](int k, const Diagnostics& d) {
     ++outcome.outputs;
     return observer.on_output ? observer.on_output(sim, k, d) : Verdict::go_on;
@@ -63,13 +64,15 @@ DriveOutcome drive(Simulation& sim, const Schedule& schedule, const HealthLimits
     outcome.wall_seconds = clock.seconds();
     return outcome;
   };
-  if (output(0, outcome.first) == Verdict::stop)
+  if (resume)
+    outcome.outputs = resume->output + 1;
+  else if (output(0, outcome.first) == Verdict::stop)
     return finish(DriveOutcome::Status::stopped_by_observer);
 
   const bool landing = schedule.landing != Schedule::Landing::none;
   const bool has_outputs = landing && schedule.interval > 0;
   const double reach = schedule.interval > 0 ? landing_tolerance * schedule.interval : 0;
-  for (int k = 1;; ++k) {
+  for (int k = resume ? resume->output + 1 : 1;; ++k) {
     double target = has_outputs ? schedule.output_time(k) : schedule.end;
     bool last = !has_outputs;
     if (schedule.landing == Schedule::Landing::outputs_and_end && target >= schedule.end) {

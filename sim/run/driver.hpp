@@ -77,7 +77,19 @@ struct DriveOutcome {
   bool stable() const { return status != Status::unstable; }
 };
 
+// Where a run continued from a checkpoint stands: the last output whose observer call was
+// made, and what the health checks compare with (the run's first state and first step).
+struct DriveResume {
+  int output = 0;
+  Diagnostics first;
+  Diagnostics last;  // at that output
+  double first_step = 0;  // s: Simulation::smallest_step() at the start of the run
+};
+
+// Advances `sim` along `schedule`. With `resume`, `sim` stands where that run was (at or after
+// its output `resume->output`, synchronised) and the drive goes on from there as the
+// uninterrupted drive would have: no call for outputs already made, the same references.
 DriveOutcome drive(Simulation& sim, const Schedule& schedule, const HealthLimits& limits,
-                   const Observer& observer);
+                   const Observer& observer, const DriveResume* resume = nullptr);
 
 }  // namespace sphlab

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "sim/gravity/point_masses.hpp"
 #include "sim/hydro/density.hpp"
@@ -20,6 +21,49 @@ using timestep::Tick;
 
 Simulation::Simulation(PhysicsConfig config, Particles gas, std::vector<PointMass> points)
     : config_(std::move(config)), gas_(std::move(gas)), points_(std::move(points)) {}
+
+Simulation::SteppingState Simulation::stepping_state() const {
+  if (in_cycle_) throw std::logic_error("a simulation's state is saved only where it is synchronised");
+  return {.time = time_,
+          .dt_previous = dt_previous_,
+          .steps = steps_,
+          .last_active = last_active_,
+          .potential_energy = potential_energy_,
+          .accreted_energy = accreted_energy_,
+          .accreted_particles = accreted_particles_,
+          .sinks_formed = sinks_formed_,
+          .accretion_balance = accretion_balance_,
+          .limits = limits_,
+          .cycle_start = cycle_start_,
+          .cycle_length = cycle_length_,
+          .tick_seconds = tick_seconds_,
+          .now = now_,
+          .point_step = point_step_,
+          .point_bin = point_bin_,
+          .tree_current = tree_.size() == gas_.size()};
+}
+
+void Simulation::resume(const SteppingState& state) {
+  time_ = state.time;
+  dt_previous_ = state.dt_previous;
+  steps_ = state.steps;
+  last_active_ = state.last_active;
+  potential_energy_ = state.potential_energy;
+  accreted_energy_ = state.accreted_energy;
+  accreted_particles_ = state.accreted_particles;
+  sinks_formed_ = state.sinks_formed;
+  accretion_balance_ = state.accretion_balance;
+  limits_ = state.limits;
+  in_cycle_ = false;
+  cycle_start_ = state.cycle_start;
+  cycle_length_ = state.cycle_length;
+  tick_seconds_ = state.tick_seconds;
+  now_ = state.now;
+  point_step_ = state.point_step;
+  point_bin_ = state.point_bin;
+  active_.select_all(gas_.size());
+  if (state.tree_current) update_tree(true);
+}
 
 bool Simulation::block_steps() const {
   const auto* leapfrog = std::get_if<LeapfrogIntegrator>(&config_.integrator);

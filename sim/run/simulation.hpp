@@ -86,6 +86,35 @@ class Simulation {
   };
   AccretionBalance accretion_balance() const { return accretion_balance_; }
 
+  // What the next step depends on besides the particles, the point masses and the
+  // configuration, at a synchronised state: what a checkpoint stores beside them. The tree and
+  // neighbour lists are not in it: resume() rebuilds what the uninterrupted run would have.
+  struct SteppingState {
+    double time = 0, dt_previous = 0;
+    long steps = 0;
+    std::size_t last_active = 0;
+    double potential_energy = 0, accreted_energy = 0;
+    std::size_t accreted_particles = 0, sinks_formed = 0;
+    AccretionBalance accretion_balance;
+    timestep::Limits limits;
+    double cycle_start = 0, cycle_length = 0, tick_seconds = 0;
+    timestep::Tick now = 0;
+    double point_step = 0;
+    int point_bin = 0;
+    // Whether the tree holds every particle: it was built over these very positions by the
+    // step that ended here (each synchronised step ends with a rebuild), unless accretion has
+    // removed particles since, which makes the next step rebuild it.
+    bool tree_current = false;
+  };
+  // Throws std::logic_error unless synchronised().
+  SteppingState stepping_state() const;
+  // Continues, instead of initialise(), from a state saved by stepping_state() with the
+  // particles and point masses given to the constructor in the order they were saved. The tree
+  // is rebuilt over those positions when it was current: Morton order sorted again is itself,
+  // so that is the tree the uninterrupted run has, and the steps that follow equal its steps to
+  // the bit at the same thread count.
+  void resume(const SteppingState& state);
+
  private:
   bool leapfrog() const { return std::holds_alternative<LeapfrogIntegrator>(config_.integrator); }
   bool block_steps() const;

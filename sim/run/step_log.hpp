@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "common/partial_file.hpp"
 #include "sim/run/driver.hpp"
@@ -16,9 +18,12 @@ namespace sphlab {
 class StepLog {
  public:
   explicit StepLog(std::filesystem::path path);
+  // A resumed run's file: what the interrupted run had written (its checkpoint's copy).
+  StepLog(std::filesystem::path path, std::string_view written_before);
 
   void write(const StepRecord& step);
   void commit() { file_.commit(); }
+  std::string text_so_far() { return file_.text_so_far(); }
 
  private:
   PartialTextFile file_;

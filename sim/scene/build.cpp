@@ -92,11 +92,16 @@ Particles relaxed_body(const Scene& scene, const BodySpec& spec, std::size_t ind
 
 }  // namespace
 
+PhysicsConfig run_physics(const Scene& scene) {
+  PhysicsConfig physics = scene.physics;
+  physics.gravity.softening = softening_length(scene);
+  return physics;
+}
+
 InitialState build_initial_state(const Scene& scene,
                                  const std::function<void(const std::string&)>& log) {
   InitialState state;
-  state.physics = scene.physics;
-  state.physics.gravity.softening = softening_length(scene);
+  state.physics = run_physics(scene);
 
   for (std::size_t index = 0; index < scene.bodies.size(); ++index) {
     const BodySpec& spec = scene.bodies[index];

@@ -24,6 +24,11 @@ class UnstableSetup : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The physics a run of the scene steps with: the scene's, and the gravity softening it implies
+// (the factor times the mean initial smoothing length). What build_initial_state() returns with
+// the bodies, and what a resumed run needs without building them.
+PhysicsConfig run_physics(const Scene& scene);
+
 // Builds every body of a scene: gas spheres from a lattice, each relaxed to hydrostatic
 // equilibrium on its own, then placed and set moving; point masses as given; everything moved
 // to the centre-of-mass frame if the scene asks. `log` receives one line per stage, and a

@@ -198,6 +198,8 @@ void read_output(TableReader output, Scene& s) {
   const double frame_interval = s.output_interval / u.time;
   s.snapshot_interval =
       output.number("snapshot_interval", 10 * frame_interval, {frame_interval, INFINITY}) * u.time;
+  // A year of wall time: beyond it a checkpoint interval is a mistake, not a wish.
+  s.checkpoint_minutes = output.number("checkpoint_minutes", 5, {0, 525'600});
   output.finish();
 }
 
@@ -422,8 +424,10 @@ void read_render(TableReader render, Scene& s) {
 
 // A reader that needs another table's values comes after it; of several problems in a file, the
 // first one met is reported.
-Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  toml::table root = parse_scene_file(file);
+namespace {
+
+Scene scene_from(toml::table root, const std::filesystem::path& file,
+                 const std::vector<std::string>& overrides) {
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
   std::ostringstream resolved;
   resolved << root;
@@ -460,6 +464,17 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   top.finish();
   check_physical_limits(s);
   return s;
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return scene_from(parse_scene_file(file), file, overrides);
+}
+
+Scene load_scene_text(const std::filesystem::path& file, std::string_view text,
+                      const std::vector<std::string>& overrides) {
+  return scene_from(parse_scene_text(file, text), file, overrides);
 }
 
 }  // namespace sphlab

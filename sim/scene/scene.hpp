@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/core/vec.hpp"
@@ -109,6 +110,9 @@ struct Scene {
   // after it, and at the end.
   bool snapshots = true;
   double snapshot_interval = 0;  // s
+  // A checkpoint every this many minutes of wall time (and when the run is asked to stop by
+  // SIGINT or SIGTERM); 0: only then.
+  double checkpoint_minutes = 5;
 
   std::size_t particles = 0;
   int width = 1280, height = 720;
@@ -125,5 +129,8 @@ struct Scene {
 // Reads and checks a scene file with --set overrides applied ("physics.gravity.method=direct").
 // Any problem throws SceneError naming the file, the key and what was expected.
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+// The same for a scene's text as `file` held it (a checkpoint's copy of the resolved scene).
+Scene load_scene_text(const std::filesystem::path& file, std::string_view text,
+                      const std::vector<std::string>& overrides);
 
 }  // namespace sphlab

@@ -213,8 +213,16 @@ toml::table parse_scene_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw SceneError(fmt::format("{}: no such scene file", file.string()));
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw SceneError(fmt::format("{}: cannot read the scene file", file.string()));
+  return parse_scene_text(file, text.str());
+}
+
+toml::table parse_scene_text(const std::filesystem::path& file, std::string_view text) {
   try {
-    return toml::parse_file(file.string());
+    return toml::parse(text, file.string());
   } catch (const toml::parse_error& error) {
     throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(),
                                  error.source().begin.line, error.source().begin.column,

@@ -1,7 +1,7 @@
 # Snapshots: the HDF5 layout read back, the cadence, the exports (unit); and the field's own
 # tools reading them, h5py, yt and SPLASH, after a short run of the program (validation).
 sphlab_test(test_io LABEL unit
-  SOURCES test_snapshot.cpp
+  SOURCES test_snapshot.cpp test_checkpoint.cpp
   LIBS sphlab_io)
 target_compile_definitions(test_io PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -11,3 +11,11 @@ sphlab_test(test_io_clients LABEL validation
 target_compile_definitions(test_io_clients PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_io_clients sphlab)
+
+# Checkpoint and restart through the program: kill -9 and resume, SIGINT and SIGTERM, refusals.
+sphlab_test(test_restart LABEL validation
+  SOURCES test_restart.cpp
+  LIBS sphlab_io sphlab_media_readers)
+target_compile_definitions(test_restart PRIVATE
+  SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_restart sphlab)

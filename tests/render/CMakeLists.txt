@@ -8,10 +8,14 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp SPHLAB_LSAN_SUPPRESSIONS)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tsan.supp lsan.supp)
 configure_file(sanitizer_suppressions.cpp.in sanitizer_suppressions.cpp @ONLY)
 
+# The readers, as a library: the restart and re-render tests decode movies with them too.
+add_library(sphlab_media_readers STATIC media_readers.cpp)
+target_include_directories(sphlab_media_readers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_media_readers PUBLIC sphlab_render PkgConfig::LIBAV PNG::PNG)
+
 sphlab_test(test_render LABEL unit
   SOURCES
     ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_suppressions.cpp
-    media_readers.cpp
     test_bench.cpp
     test_camera_path.cpp
     test_colour_map.cpp
@@ -23,7 +27,7 @@ sphlab_test(test_render LABEL unit
     test_splat_builder.cpp
     test_trails.cpp
     test_video_encoder.cpp
-  LIBS sphlab_render PkgConfig::LIBAV PNG::PNG)
+  LIBS sphlab_media_readers)
 
 # Not a test: the renderer's frame rate by mode, size and particle count (see its header).
 add_executable(sphlab_render_bench render_bench_main.cpp)
