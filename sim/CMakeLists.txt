@@ -8,6 +8,10 @@ add_library(sphlab_analytic STATIC
   analytic/kernel_integrals.cpp
   analytic/timescales.cpp
   analytic/gsl_support.cpp
+  analytic/riemann.cpp
+  analytic/sedov.cpp
+  analytic/noh.cpp
+  analytic/gresho.cpp
 )
 target_include_directories(sphlab_analytic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_analytic PUBLIC sphlab_common GSL::gsl)

@@ -3,6 +3,7 @@ find_package(nlohmann_json 3.10 REQUIRED)  # to parse report.json independently 
 sphlab_test(test_validate_unit LABEL unit
   SOURCES
     test_analytic.cpp
+    test_hydro_solutions.cpp
     test_report.cpp
   LIBS sphlab_analytic sphlab_report nlohmann_json::nlohmann_json)
 
