@@ -14,6 +14,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_relax.cpp
     test_physical_limits.cpp
     test_gravity.cpp
+    test_nature.cpp
     test_simd.cpp
     test_initial_conditions.cpp
     test_scene.cpp
