@@ -24,6 +24,23 @@ endif()
 if(SPHLAB_SIMD_PORTABLE)
   add_compile_definitions(SPHLAB_SIMD_PORTABLE)
 endif()
+# libFuzzer targets under fuzz/ (fuzz/README.md); every build has their replay tests.
+option(SPHLAB_FUZZ "Build the libFuzzer targets (needs clang: CMAKE_CXX_COMPILER=clang++)" OFF)
+if(SPHLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPHLAB_FUZZ=ON needs clang's libFuzzer, and the C++ compiler is "
+      "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}): configure a fresh build folder with "
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSPHLAB_FUZZ=ON")
+  endif()
+  if(SPHLAB_SANITIZE)
+    message(FATAL_ERROR "SPHLAB_FUZZ=ON builds with address,undefined itself; leave SPHLAB_SANITIZE empty")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; only the fuzz
+  # targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SPHLAB_SANITIZE)
   # -fno-sanitize-recover: undefined behaviour fails the test that meets it (by default
   # UBSan prints and goes on, and a passing test hides the report).
@@ -58,3 +75,4 @@ add_subdirectory(sim/app)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)

@@ -34,6 +34,6 @@ cmake --build build -j"$(nproc)"
 
 case "${1:-run}" in
   run) build/sphlab run scenes/roche.toml && build/sphlab run scenes/giant_impact.toml ;;
-  test) ctest --test-dir build -L 'unit|validation' --output-on-failure -j"$(nproc)" ;;
+  test) ctest --test-dir build -L 'unit|validation|fuzz|robustness' --output-on-failure -j"$(nproc)" ;;
   *) echo "usage: $0 [run|test]" >&2; exit 2 ;;
 esac

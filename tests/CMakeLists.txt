@@ -13,8 +13,11 @@ set(SPHLAB_TEST_TIMEOUT_SCALE ${default_timeout_scale} CACHE STRING
     "Factor on the tests' time limits (slow or instrumented builds)")
 set(sphlab_timeout_unit 60)
 set(sphlab_timeout_validation 120)
+# A robustness test runs the program up to a dozen times, each refused in well under a second
+# or a tiny run of a few seconds.
+set(sphlab_timeout_robustness 120)
 
-# sphlab_test(NAME LABEL <unit|validation> SOURCES ... LIBS ...)
+# sphlab_test(NAME LABEL <unit|validation|robustness> SOURCES ... LIBS ...)
 # One GoogleTest binary per area; every test in it carries the label, so `ctest -L unit` picks tiers.
 function(sphlab_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
@@ -31,3 +34,4 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(validate)
 add_subdirectory(io)
+add_subdirectory(robustness)

@@ -422,13 +422,16 @@ void read_render(TableReader render, Scene& s) {
 
 // A reader that needs another table's values comes after it; of several problems in a file, the
 // first one met is reported.
-Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+namespace {
+
+Scene read_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                 std::vector<SchemaKey>* schema) {
   toml::table root = parse_scene_file(file);
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
   std::ostringstream resolved;
   resolved << root;
 
-  auto source = std::make_shared<TableReader::Source>(TableReader::Source{file, overrides});
+  auto source = std::make_shared<TableReader::Source>(TableReader::Source{file, overrides, schema});
   TableReader top(&root, "", source);
   Scene s;
   s.file = file;
@@ -460,6 +463,19 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   top.finish();
   check_physical_limits(s);
   return s;
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return read_scene(file, overrides, nullptr);
+}
+
+std::vector<SchemaKey> scene_schema(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides) {
+  std::vector<SchemaKey> schema;
+  read_scene(file, overrides, &schema);
+  return schema;
 }
 
 }  // namespace sphlab

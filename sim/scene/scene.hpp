@@ -10,6 +10,7 @@
 #include "sim/core/vec.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/run/config.hpp"
+#include "sim/scene/schema.hpp"
 #include "sim/scene/units.hpp"
 
 namespace sphlab {
@@ -125,5 +126,11 @@ struct Scene {
 // Reads and checks a scene file with --set overrides applied ("physics.gravity.method=direct").
 // Any problem throws SceneError naming the file, the key and what was expected.
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+// Every key the readers ask for when they read this scene, in reading order, with its type and
+// range (keys of other branches, e.g. another EOS type's, are not asked for and not listed).
+// Throws as load_scene does.
+std::vector<SchemaKey> scene_schema(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides);
 
 }  // namespace sphlab

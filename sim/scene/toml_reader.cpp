@@ -75,12 +75,26 @@ bool TableReader::has(std::string_view key) const {
   return table_ != nullptr && table_->contains(key);
 }
 
+void TableReader::note(std::string_view key, SchemaKey::Type type, Range range,
+                       std::span<const std::string_view> choices) {
+  if (source_->schema == nullptr) return;
+  std::vector<SchemaKey>& schema = *source_->schema;
+  const std::string path = key_path(key);
+  auto found = std::find_if(schema.begin(), schema.end(),
+                            [&](const SchemaKey& k) { return k.path == path; });
+  if (found == schema.end()) found = schema.insert(schema.end(), SchemaKey{path});
+  found->type = type;
+  found->range = range;
+  found->choices.assign(choices.begin(), choices.end());
+}
+
 const toml::node* TableReader::get(std::string_view key) {
   known_.emplace(key);
   return table_ ? table_->get(key) : nullptr;
 }
 
 double TableReader::number(std::string_view key, double fallback, Range range) {
+  note(key, SchemaKey::Type::number, range);
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   if (!node->is_number()) fail(key, "expected " + range.describe() + ", got " + describe_node(*node));
@@ -100,6 +114,7 @@ double TableReader::required_number(std::string_view key, Range range) {
 
 std::int64_t TableReader::integer(std::string_view key, std::int64_t fallback, std::int64_t min,
                                   std::int64_t max) {
+  note(key, SchemaKey::Type::integer, Range::between(double(min), double(max)));
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   const std::string expected = fmt::format("an integer in [{}, {}]", min, max);
@@ -110,6 +125,7 @@ std::int64_t TableReader::integer(std::string_view key, std::int64_t fallback, s
 }
 
 bool TableReader::boolean(std::string_view key, bool fallback) {
+  note(key, SchemaKey::Type::boolean);
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   if (!node->is_boolean()) fail(key, "expected true or false, got " + describe_node(*node));
@@ -117,6 +133,7 @@ bool TableReader::boolean(std::string_view key, bool fallback) {
 }
 
 std::string TableReader::text(std::string_view key, std::string fallback) {
+  note(key, SchemaKey::Type::text);
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   if (!node->is_string()) fail(key, "expected a string, got " + describe_node(*node));
@@ -126,6 +143,7 @@ std::string TableReader::text(std::string_view key, std::string fallback) {
 std::size_t TableReader::choice_index(std::string_view key, std::string fallback,
                                       std::span<const std::string_view> names) {
   const std::string value = text(key, std::move(fallback));
+  note(key, SchemaKey::Type::choice, {}, names);
   const auto found = std::find(names.begin(), names.end(), value);
   if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
   std::string options;
@@ -140,6 +158,7 @@ std::string TableReader::choice(std::string_view key, std::string fallback,
 }
 
 Vec3 TableReader::vector3(std::string_view key, Vec3 fallback) {
+  note(key, SchemaKey::Type::vector3);
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   const toml::array* array = node->as_array();
@@ -153,6 +172,7 @@ Vec3 TableReader::vector3(std::string_view key, Vec3 fallback) {
 }
 
 std::vector<double> TableReader::numbers(std::string_view key, Range range) {
+  note(key, SchemaKey::Type::numbers, range);
   const toml::node* node = get(key);
   if (node == nullptr) return {};
   const toml::array* array = node->as_array();

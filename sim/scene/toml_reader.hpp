@@ -14,22 +14,9 @@
 
 #include "sim/core/vec.hpp"
 #include "sim/scene/scene_error.hpp"
+#include "sim/scene/schema.hpp"
 
 namespace sphlab {
-
-// An allowed interval for a number, e.g. Range::positive() is (0, inf).
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-
-  static Range positive() { return {0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0, std::numeric_limits<double>::infinity()}; }
-  static Range between(double lo, double hi) { return {lo, hi}; }
-  bool contains(double v) const;
-  std::string describe() const;
-};
 
 // Reads one TOML table with strict checking: every accessor states the key's type and range,
 // and `finish()` refuses any key nobody asked for. Errors name the file and the dotted key path.
@@ -38,6 +25,7 @@ class TableReader {
   struct Source {
     std::filesystem::path file;
     std::vector<std::string> overrides;  // the --set key=value arguments, for error messages
+    std::vector<SchemaKey>* schema = nullptr;  // when set, every key asked for is noted here
   };
 
   TableReader(const toml::table* table, std::string path, std::shared_ptr<const Source> source);
@@ -77,6 +65,10 @@ class TableReader {
 
  private:
   const toml::node* get(std::string_view key);
+  // Notes the key in the schema, if one is being recorded; a later note of the same key (a
+  // choice read through text()) replaces the earlier.
+  void note(std::string_view key, SchemaKey::Type type, Range range = {},
+            std::span<const std::string_view> choices = {});
   // The position in `names` of the key's string (absent: of `fallback`); fails naming them all.
   std::size_t choice_index(std::string_view key, std::string fallback,
                            std::span<const std::string_view> names);
