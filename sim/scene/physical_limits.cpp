@@ -26,6 +26,10 @@ class Checker {
     at_most(key, value, limits::max_length, scene_.units.length, scene_.units.length_name,
             "larger than any system this code models");
   }
+  void duration(const std::string& key, double value) const {
+    at_most(key, value, limits::max_duration, scene_.units.time, scene_.units.time_name,
+            "longer than any run this code can make");
+  }
   void speed(const std::string& key, double value) const {
     at_most(key, value, limits::max_speed, scene_.units.velocity, scene_.units.velocity_name,
             "faster than light, and the code is Newtonian");
@@ -42,8 +46,11 @@ void check_physical_limits(const Scene& s) {
   const Units& u = s.units;
   check.at_most("time.end", s.end_time - s.start_time, limits::max_duration, u.time, u.time_name,
                 "a run longer than the age of the universe many times over would never end");
-  check.at_most("output.interval", static_cast<double>(s.frame_count()), limits::max_frames, 1,
-                "frames", "too many frames for one movie");
+  // Counted in double: Scene::frame_count's integer cast of a count beyond 2^64 (an interval of
+  // 1e-300 h) is undefined, and it is only safe to call once this check has passed.
+  check.at_most("output.interval",
+                std::floor((s.end_time - s.start_time) / s.output_interval + 1e-9) + 1,
+                limits::max_frames, 1, "frames", "too many frames for one movie");
   const auto& viscosity = s.physics.hydro.viscosity;
   check.at_most("physics.viscosity.alpha", viscosity.alpha, limits::max_viscosity, 1, "",
                 "the viscous step limit would stall the run");
@@ -57,6 +64,7 @@ void check_physical_limits(const Scene& s) {
     check.length(key + ".radius", b.radius);
     check.length(key + ".position", b.position.norm());
     check.speed(key + ".velocity", b.velocity.norm());
+    check.length(key + ".softening", b.softening);
     if (b.kind != BodySpec::Kind::gas || !s.physics.hydro.enabled || b.particles == 0) continue;
     // The lattice's smoothing length at the target neighbour number (ic::lattice_sphere):
     // outside [h_min, h_max] no particle of the body finds its neighbours.
@@ -79,6 +87,18 @@ void check_physical_limits(const Scene& s) {
   }
   if (s.collision) check.speed("collision.speed", s.collision->speed);
   check.length("camera.position", s.camera.position.norm());
+  // Every other length and time is held to the same bounds after its unit is applied: within
+  // the reader's range, 1e308 km is infinite in metres (a camera target there ran to exit 0).
+  check.length("camera.target", s.camera.target.norm());
+  check.duration("camera.orbit_period", s.camera.orbit_period);
+  check.duration("camera.follow_smoothing", s.camera.follow_smoothing);
+  for (double t : s.camera.zoom_times) check.duration("camera.zoom_times", t);
+  for (double d : s.camera.zoom_distances) check.length("camera.zoom_distances", d);
+  check.length("physics.sph.h_min", smoothing.h_min);
+  check.length("physics.sph.h_max", smoothing.h_max);
+  check.duration("integrator.max_dt", s.physics.timestep.max_dt);
+  check.length("sinks.accretion_radius", s.physics.sinks.accretion_radius);
+  check.length("sinks.softening", s.physics.sinks.softening);
 }
 
 }  // namespace sphlab

@@ -77,11 +77,12 @@ std::vector<KeyCase> schema_cases() {
   return cases;
 }
 
-// The overrides that make a run of `scene` tiny: few particles, a small frame, two frames.
+// The overrides that make a run of `scene` tiny: few particles (300: at 60 the moon does not
+// relax), a small frame, two frames.
 std::vector<std::string> tiny_run(const fs::path& scene) {
   const Scene s = load_scene(scene, {});
   const double start = s.start_time / s.units.time, interval = s.output_interval / s.units.time;
-  return {"resolution.particles=60", "resolution.width=64", "resolution.height=64",
+  return {"resolution.particles=300", "resolution.width=64", "resolution.height=64",
           "render.preset=\"\"", "render.trail_frames=0", "output.frames=false",
           "time.end=" + std::to_string(start + 2 * interval)};
 }

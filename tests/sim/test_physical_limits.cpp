@@ -32,6 +32,13 @@ TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
       {"time.end=1e308", "time.end"},                         // infinite after conversion
       {"bodies.moon.velocity=[1e9, 0, 0]", "bodies.moon.velocity"},
       {"bodies.moon.radius=1e7", "physics.sph.h_max"},        // no neighbours within h_max
+      // 1e301 frames: the check itself cast the count to an integer, undefined beyond 2^64.
+      {"output.interval=1e-300", "output.interval"},
+      // Infinite once in metres or seconds, and each ran to exit 0 (tests/robustness).
+      {"camera.target=[1e308, 0, 0]", "camera.target"},
+      {"bodies.earth.softening=1e308", "bodies.earth.softening"},
+      {"physics.sph.h_max=1e308", "physics.sph.h_max"},
+      {"integrator.max_dt=1e308", "integrator.max_dt"},
   };
   for (const auto& [override, key] : cases) {
     const std::string message = refusal(override);
