@@ -183,6 +183,11 @@ bool has_body(const std::vector<BodySpec>& bodies, const std::string& name) {
 void read_time(TableReader time, Scene& s) {
   const Units& u = s.units;
   s.start_time = time.number("start", 0, Range::non_negative()) * u.time;
+  // Refused here, naming this key: beyond it, time.end's range would start at infinity and its
+  // refusal would read "expected a number".
+  if (!(s.start_time <= limits::max_duration))
+    time.fail("start", fmt::format("expected at most {:.3g} {} (~300 Gyr)",
+                                   limits::max_duration / u.time, u.time_name));
   s.end_time = time.required_number("end", {s.start_time / u.time, INFINITY, true, false}) * u.time;
   time.finish();
 }

@@ -221,9 +221,12 @@ TEST_P(HostileKey, RefusedWithTheKeyOrRunsClean) {
     std::error_code ignored;
     fs::remove_all(out(), ignored);
     const Outcome o = sphlab(run(c.scene, overrides));
-    if (!h.admitted || o.status == 2) {
-      // Refused: by the reader's type or range, or (admitted) by the physical limits.
+    if (!h.admitted) {
       expect_refused(o, what, {c.scene.filename().string(), c.key.path});
+    } else if (o.status == 2) {
+      // Admitted by the reader's range, refused by the physical limits or by another key it
+      // contradicts (time.start beyond the tiny run's time.end), which the message names.
+      expect_refused(o, what, {c.scene.filename().string()});
     } else {
       EXPECT_TRUE(o.status == 0 || o.status == 3) << what << ": exit " << o.status << "\n" << o.err;
       expect_clean_folder(o, what, c.scene.stem().string());
@@ -237,6 +240,9 @@ std::string test_name(const ::testing::TestParamInfo<KeyCase>& info) {
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;
 }
+
+// For gtest's messages and the test list, which would otherwise show the case's bytes.
+void PrintTo(const KeyCase& c, std::ostream* os) { *os << c.scene.filename().string() << " " << c.key.path; }
 
 INSTANTIATE_TEST_SUITE_P(Schema, HostileKey, ::testing::ValuesIn(schema_cases()), test_name);
 
@@ -387,8 +393,9 @@ TEST_F(Resources, AbsurdRequestsAreRefusedBeforeAllocating) {
   const fs::path roche = scenes / "roche.toml";
   expect_refused(sphlab(run(roche, {"resolution.particles=100000000"})), "1e8 particles",
                  {"resolution.particles"});
-  expect_refused(sphlab(run(roche, {"resolution.particles=1000000"}), "", "ulimit -v 2000000;"),
-                 "1e6 particles in 2 GB", {"resolution.particles"});
+  // 2e7 particles need several GB (1e6 fit in 2 GB and ran).
+  expect_refused(sphlab(run(roche, {"resolution.particles=20000000"}), "", "ulimit -v 1000000;"),
+                 "2e7 particles in 1 GB", {"resolution.particles"});
   for (const std::string threads : {"0", "-1", "100000", "lots", "1e9"})
     expect_refused(sphlab("run " + quote(roche.string()) + " --out " + quote(out().string()) +
                           " --threads " + threads),

@@ -39,6 +39,8 @@ TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
       {"bodies.earth.softening=1e308", "bodies.earth.softening"},
       {"physics.sph.h_max=1e308", "physics.sph.h_max"},
       {"integrator.max_dt=1e308", "integrator.max_dt"},
+      // Refused as time.end's "expected a number, got 9.6": its range began at infinity.
+      {"time.start=1e308", "time.start"},
   };
   for (const auto& [override, key] : cases) {
     const std::string message = refusal(override);
