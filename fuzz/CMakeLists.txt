@@ -28,10 +28,10 @@ add_custom_command(OUTPUT ${generated_seeds}
   COMMENT "Writing the fuzz seeds that the program's writers make")
 add_custom_target(sphlab_fuzz_seeds ALL DEPENDS ${generated_seeds})
 
-# Mutations per seed in the suite's replay: about 20 s in all in a Release build here (2 cores,
-# each target alone), a third of the 60 s the smoke run may take; the TIMEOUT leaves room for
+# Mutations per seed in the suite's replay: 6.5 s for the four targets in a Release build here
+# (2 busy cores), well inside the 60 s the smoke run may take; the TIMEOUT leaves room for
 # sanitizer builds through SPHLAB_TEST_TIMEOUT_SCALE.
-set(SPHLAB_FUZZ_REPLAY_MUTATIONS 300 CACHE STRING "Mutations per seed in the fuzz replay tests")
+set(SPHLAB_FUZZ_REPLAY_MUTATIONS 1000 CACHE STRING "Mutations per seed in the fuzz replay tests")
 set(SPHLAB_FUZZ_SMOKE_SECONDS 8 CACHE STRING "Seconds each libFuzzer target runs in the suite")
 math(EXPR replay_timeout "60 * ${SPHLAB_TEST_TIMEOUT_SCALE}")
 

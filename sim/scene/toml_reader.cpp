@@ -24,6 +24,19 @@ std::string describe_node(const toml::node& node) {
          shown(value.str());
 }
 
+// toml++'s description of a syntax error quotes the input it saw, line ends and control bytes
+// included; the program prints a refusal as one line, so they are written as escapes.
+std::string one_line(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else out += c;
+  }
+  return out;
+}
+
 std::string join(const std::set<std::string, std::less<>>& names) {
   std::string out;
   for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
@@ -82,7 +95,11 @@ void TableReader::note(std::string_view key, SchemaKey::Type type, Range range,
   const std::string path = key_path(key);
   auto found = std::find_if(schema.begin(), schema.end(),
                             [&](const SchemaKey& k) { return k.path == path; });
-  if (found == schema.end()) found = schema.insert(schema.end(), SchemaKey{path});
+  if (found == schema.end()) {
+    SchemaKey added;
+    added.path = path;
+    found = schema.insert(schema.end(), std::move(added));
+  }
   found->type = type;
   found->range = range;
   found->choices.assign(choices.begin(), choices.end());
@@ -238,7 +255,7 @@ toml::table parse_scene_file(const std::filesystem::path& file) {
   } catch (const toml::parse_error& error) {
     throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(),
                                  error.source().begin.line, error.source().begin.column,
-                                 error.description()));
+                                 shown(one_line(error.description()))));
   }
 }
 
