@@ -183,6 +183,11 @@ bool has_body(const std::vector<BodySpec>& bodies, const std::string& name) {
 void read_time(TableReader time, Scene& s) {
   const Units& u = s.units;
   s.start_time = time.number("start", 0, Range::non_negative()) * u.time;
+  // Refused here, naming this key: beyond it, time.end's range would start at infinity and its
+  // refusal would read "expected a number".
+  if (!(s.start_time <= limits::max_duration))
+    time.fail("start", fmt::format("expected at most {:.3g} {} (~300 Gyr)",
+                                   limits::max_duration / u.time, u.time_name));
   s.end_time = time.required_number("end", {s.start_time / u.time, INFINITY, true, false}) * u.time;
   time.finish();
 }
@@ -427,12 +432,12 @@ void read_render(TableReader render, Scene& s) {
 namespace {
 
 Scene scene_from(toml::table root, const std::filesystem::path& file,
-                 const std::vector<std::string>& overrides) {
+                 const std::vector<std::string>& overrides, std::vector<SchemaKey>* schema) {
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
   std::ostringstream resolved;
   resolved << root;
 
-  auto source = std::make_shared<TableReader::Source>(TableReader::Source{file, overrides});
+  auto source = std::make_shared<TableReader::Source>(TableReader::Source{file, overrides, schema});
   TableReader top(&root, "", source);
   Scene s;
   s.file = file;
@@ -469,12 +474,19 @@ Scene scene_from(toml::table root, const std::filesystem::path& file,
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  return scene_from(parse_scene_file(file), file, overrides);
+  return scene_from(parse_scene_file(file), file, overrides, nullptr);
 }
 
 Scene load_scene_text(const std::filesystem::path& file, std::string_view text,
                       const std::vector<std::string>& overrides) {
-  return scene_from(parse_scene_text(file, text), file, overrides);
+  return scene_from(parse_scene_text(file, text), file, overrides, nullptr);
+}
+
+std::vector<SchemaKey> scene_schema(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides) {
+  std::vector<SchemaKey> schema;
+  scene_from(parse_scene_file(file), file, overrides, &schema);
+  return schema;
 }
 
 }  // namespace sphlab

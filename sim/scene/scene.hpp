@@ -11,6 +11,7 @@
 #include "sim/core/vec.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/run/config.hpp"
+#include "sim/scene/schema.hpp"
 #include "sim/scene/units.hpp"
 
 namespace sphlab {
@@ -132,5 +133,11 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
 // The same for a scene's text as `file` held it (a checkpoint's copy of the resolved scene).
 Scene load_scene_text(const std::filesystem::path& file, std::string_view text,
                       const std::vector<std::string>& overrides);
+
+// Every key the readers ask for when they read this scene, in reading order, with its type and
+// range (keys of other branches, e.g. another EOS type's, are not asked for and not listed).
+// Throws as load_scene does.
+std::vector<SchemaKey> scene_schema(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides);
 
 }  // namespace sphlab
