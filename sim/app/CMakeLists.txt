@@ -1,7 +1,7 @@
 # What the render thread is given of a simulation, as a library of its own so that tests can
 # check it without running the program.
 add_library(sphlab_frame_views STATIC frame_view.cpp)
-target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render)
+target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render sphlab_frame_data)
 
 # What a run checks and holds before it starts (thread and memory limits, its locked output
 # folder), as a library of its own so that tests can exercise it without running the program.
@@ -18,6 +18,7 @@ add_executable(sphlab
   progress_display.cpp
   validate_command.cpp
   export_command.cpp
+  render_command.cpp
 )
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render sphlab_validation CLI11::CLI11
                       fmt::fmt)

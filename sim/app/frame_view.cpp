@@ -47,6 +47,34 @@ std::optional<render::FramePreset> to_render(RenderSpec::Preset preset) {
                                               : render::FramePreset::hd720;
 }
 
+// The stored quantity a scene's colour_by colours by, and its name in frame data (body: the
+// density, which the scalar holds then though the sprites do not use it).
+const char* quantity_name(RenderSpec::ColourBy colour_by) {
+  switch (colour_by) {
+    case RenderSpec::ColourBy::internal_energy:
+      return "internal_energy";
+    case RenderSpec::ColourBy::speed:
+      return "speed";
+    case RenderSpec::ColourBy::density:
+    case RenderSpec::ColourBy::body:
+      break;
+  }
+  return "density";
+}
+
+const std::vector<float>& stored_quantity(const io::FrameRecord& r, RenderSpec::ColourBy colour_by) {
+  switch (colour_by) {
+    case RenderSpec::ColourBy::internal_energy:
+      return r.internal_energy;
+    case RenderSpec::ColourBy::speed:
+      return r.speed;
+    case RenderSpec::ColourBy::density:
+    case RenderSpec::ColourBy::body:
+      break;
+  }
+  return r.density;
+}
+
 }  // namespace
 
 render::Camera to_render_camera(const CameraSpec& camera) {
@@ -79,6 +107,18 @@ double FrameViews::colour_value(const Particles& gas, std::size_t i) const {
 }
 
 render::RenderSettings FrameViews::settings(const Simulation& first) const {
+  const Particles& gas = first.gas();
+  std::vector<double> values(gas.size());
+  for (std::size_t i = 0; i < gas.size(); ++i) values[i] = colour_value(gas, i);
+  return settings_from(std::move(values));
+}
+
+render::RenderSettings FrameViews::settings(const io::FrameRecord& first) const {
+  const std::vector<float>& stored = stored_quantity(first, scene_.render.colour_by);
+  return settings_from(std::vector<double>(stored.begin(), stored.end()));
+}
+
+render::RenderSettings FrameViews::settings_from(std::vector<double> values) const {
   const RenderSpec& spec = scene_.render;
   render::RenderSettings s;
   s.width = scene_.width;
@@ -99,9 +139,6 @@ render::RenderSettings FrameViews::settings(const Simulation& first) const {
   s.trail_frames = spec.trail_frames;
 
   // Colour range from the first state where the scene does not give one.
-  const Particles& gas = first.gas();
-  std::vector<double> values(gas.size());
-  for (std::size_t i = 0; i < gas.size(); ++i) values[i] = colour_value(gas, i);
   const double top = values.empty() ? 1.0 : *std::max_element(values.begin(), values.end());
   switch (spec.colour_by) {
     case RenderSpec::ColourBy::density:
@@ -158,27 +195,33 @@ render::RenderSettings FrameViews::settings(const Simulation& first) const {
   return s;
 }
 
-render::FrameView FrameViews::view(const Simulation& sim) {
+io::FrameRecord FrameViews::record(const Simulation& sim) {
   const Particles& gas = sim.gas();
-  render::FrameView frame;
+  io::FrameRecord r;
+  render::FrameView& frame = r.view;
   frame.time = sim.time();
   const std::size_t n = gas.size();
   frame.position.resize(3 * n);
   frame.smoothing_length.resize(n);
-  frame.scalar.resize(n);
   frame.mass.resize(n);
   frame.body.resize(n);
   frame.id.resize(n);
+  r.density.resize(n);
+  r.internal_energy.resize(n);
+  r.speed.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) frame.position[3 * i + k] = static_cast<float>(gas.position[i][k]);
     frame.smoothing_length[i] = static_cast<float>(gas.smoothing_length[i]);
-    frame.scalar[i] = static_cast<float>(colour_value(gas, i));
     frame.mass[i] = static_cast<float>(gas.mass[i]);
     frame.body[i] = gas.body[i];
     frame.id[i] = gas.id[i];
+    r.density[i] = static_cast<float>(gas.density[i]);
+    r.internal_energy[i] = static_cast<float>(gas.internal_energy[i]);
+    r.speed[i] = static_cast<float>(gas.velocity[i].norm());
   }
+  r.scalar_quantity = quantity_name(scene_.render.colour_by);
+  frame.scalar = stored_quantity(r, scene_.render.colour_by);
   for (const BodySpec& b : scene_.bodies) frame.body_colours.push_back(b.colour);
-  const PointMass* planet = nullptr;
   for (const PointMass& point : sim.points()) {
     // Sinks are the stars that formed: bright blue-white, which no colour map's dense end
     // (red to white, thesis Figure 19) shares.
@@ -188,36 +231,69 @@ render::FrameView FrameViews::view(const Simulation& sim) {
                                                              : std::array<float, 3>{1, 1, 1};
     // A sink (radius 0, sim/sinks/formation.cpp) is drawn as a point of light with a halo.
     frame.markers.push_back({to_array(point.position), point.radius, colour, point.sink});
-    if (point.name == scene_.render.roche_planet) planet = &point;
+    r.marker_body.push_back(point.body);
   }
-  // The fluid Roche limit of the moon around the planet, about the planet's current centre.
-  if (planet != nullptr) {
-    const auto moon = body_index(scene_, scene_.render.roche_moon);
-    if (moon) {
-      const BodySpec& p = scene_.bodies[planet->body];
-      const double d = analytic::roche_limit(analytic::RocheSatellite::fluid, p.radius,
-                                             mean_density(p), mean_density(scene_.bodies[*moon]));
-      frame.circles.push_back({to_array(planet->position), d, {0, 0, 1}, {0.8f, 0.8f, 0.8f}});
+  frame.circles = roche_circles(frame.markers, r.marker_body);
+
+  // Each body's centre of mass, for a camera that follows one (now or in a re-render).
+  const std::size_t bodies = scene_.bodies.size();
+  std::vector<Vec3> moment(bodies, Vec3::Zero());
+  r.body_mass.assign(bodies, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (gas.body[i] < bodies) {
+      moment[gas.body[i]] += gas.mass[i] * gas.position[i];
+      r.body_mass[gas.body[i]] += gas.mass[i];
     }
-  }
+  for (const PointMass& point : sim.points())
+    if (point.body < bodies) {
+      moment[point.body] += point.mass * point.position;
+      r.body_mass[point.body] += point.mass;
+    }
+  r.body_centre.assign(bodies, {0, 0, 0});
+  for (std::size_t b = 0; b < bodies; ++b)
+    if (r.body_mass[b] > 0) r.body_centre[b] = to_array(moment[b] / r.body_mass[b]);
+  frame.camera = camera(frame.time, r.body_centre, r.body_mass);
+  return r;
+}
+
+// The fluid Roche limit of the moon around the planet, about the planet's current centre. The
+// planet is the marker of the scene body so named (a sink, glowing, never is).
+std::vector<render::DashedCircle> FrameViews::roche_circles(
+    const std::vector<render::Marker>& markers, const std::vector<std::uint16_t>& marker_body) const {
+  const render::Marker* planet = nullptr;
+  std::uint16_t planet_body = 0;
+  for (std::size_t k = 0; k < markers.size() && k < marker_body.size(); ++k)
+    if (!markers[k].glow && marker_body[k] < scene_.bodies.size() &&
+        scene_.bodies[marker_body[k]].name == scene_.render.roche_planet) {
+      planet = &markers[k];
+      planet_body = marker_body[k];
+    }
+  const auto moon = body_index(scene_, scene_.render.roche_moon);
+  if (planet == nullptr || !moon) return {};
+  const BodySpec& p = scene_.bodies[planet_body];
+  const double d = analytic::roche_limit(analytic::RocheSatellite::fluid, p.radius,
+                                         mean_density(p), mean_density(scene_.bodies[*moon]));
+  return {{planet->position, d, {0, 0, 1}, {0.8f, 0.8f, 0.8f}}};
+}
+
+render::Camera FrameViews::camera(double time, const std::vector<std::array<double, 3>>& body_centre,
+                                  const std::vector<double>& body_mass) {
   std::optional<std::array<double, 3>> target;
-  if (follow_ && follow_body_) {
-    Vec3 moment = Vec3::Zero();
-    double mass = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (gas.body[i] == *follow_body_) {
-        moment += gas.mass[i] * gas.position[i];
-        mass += gas.mass[i];
-      }
-    for (const PointMass& point : sim.points())
-      if (point.body == *follow_body_) {
-        moment += point.mass * point.position;
-        mass += point.mass;
-      }
-    if (mass > 0) target = follow_->update(to_array(moment / mass), sim.time());
-  }
-  frame.camera = render::camera_at(sim.time(), path_, base_camera_, target);
+  if (follow_ && follow_body_ && *follow_body_ < body_mass.size() && body_mass[*follow_body_] > 0)
+    target = follow_->update(body_centre[*follow_body_], time);
+  return render::camera_at(time, path_, base_camera_, target);
+}
+
+render::FrameView FrameViews::refilm(io::FrameRecord stored, bool new_camera) {
+  render::FrameView frame = std::move(stored.view);
+  frame.scalar = stored_quantity(stored, scene_.render.colour_by);
+  frame.circles = roche_circles(frame.markers, stored.marker_body);
+  if (new_camera) frame.camera = camera(frame.time, stored.body_centre, stored.body_mass);
   return frame;
+}
+
+void FrameViews::follow_to(const io::FrameBodies& bodies) {
+  camera(bodies.time, bodies.body_centre, bodies.body_mass);
 }
 
 }  // namespace sphlab::app

@@ -12,6 +12,7 @@
 #include "render/allocator_tuning.hpp"
 #include "sim/app/bench_command.hpp"
 #include "sim/app/export_command.hpp"
+#include "sim/app/render_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/run_limits.hpp"
 #include "sim/app/validate_command.hpp"
@@ -89,6 +90,25 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"gadget", "csv"}));
   export_snapshot->add_option("--out", export_options.out,
                               "Output file (default: the snapshot's name, .gadget or .csv)");
+  sphlab::app::RenderOptions render_options;
+  CLI::App* render = app.add_subcommand(
+      "render", "Film a run again from its frame data (DIR/frame_data/), without simulating");
+  render->add_option("run", render_options.run, "The run's folder, e.g. output/giant_impact")
+      ->required();
+  render->add_option("--set", render_options.overrides,
+                     "Override a presentation key (render.*, camera.*, resolution.width, "
+                     "resolution.height, output.fps, output.frames, title)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI::Option* render_out =
+      render->add_option("--out", render_options.out, "Output folder (default: DIR/rerender/)")
+          ->check(folder_name);
+  CLI::Option* still = render->add_option(
+      "--still", render_options.still,
+      "Write one PNG of the stored frame nearest this time (in the scene's time units)");
+  CLI::Option* png = render->add_option("--png", render_options.png, "The still's PNG file");
+  still->needs(png)->excludes(render_out);
+  png->needs(still);
   sphlab::app::add_bench_commands(app);
 
   // Runs after parsing, before any subcommand's callback.
@@ -112,6 +132,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return sphlab::app::run_command(run_options);
     if (*export_snapshot) return sphlab::app::export_command(export_options);
+    if (*render) return sphlab::app::render_command(render_options);
     if (*validate) {
       validate_options.adapt_threads = threads == 0;
       return sphlab::app::validate_command(validate_options);

@@ -24,12 +24,16 @@ void ProgressDisplay::update(const Progress& p) {
       "t = {:.4g} / {:.4g} {}  {:5.1f}%  step {}  {} particles  wall {}  ETA {}",
       p.time / units_.time, p.end_time / units_.time, units_.time_name, 100 * fraction, p.steps,
       p.particles, format_clock(p.wall_seconds), eta);
+  show(text, p.wall_seconds, p.finished);
+}
+
+void ProgressDisplay::show(const std::string& text, double wall_seconds, bool finished) {
   if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s", text.c_str());
     line_open_ = true;
-  } else if (p.wall_seconds - last_plain_line_ >= 5.0 || p.finished) {
+  } else if (wall_seconds - last_plain_line_ >= 5.0 || finished) {
     std::fprintf(stderr, "%s\n", text.c_str());
-    last_plain_line_ = p.wall_seconds;
+    last_plain_line_ = wall_seconds;
   }
   std::fflush(stderr);
 }

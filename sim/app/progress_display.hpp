@@ -23,6 +23,8 @@ class ProgressDisplay {
  public:
   explicit ProgressDisplay(Units units);
   void update(const Progress& progress);
+  // Any progress text, shown as update() shows its own (`finished`: always, as the last line).
+  void show(const std::string& text, double wall_seconds, bool finished);
   void finish();  // ends the in-place line
   void message(const std::string& line);
 

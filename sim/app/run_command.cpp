@@ -15,6 +15,7 @@
 #include "sim/app/progress_display.hpp"
 #include "sim/app/run_folder.hpp"
 #include "sim/app/run_limits.hpp"
+#include "sim/io/frame_data_series.hpp"
 #include "sim/io/snapshot_series.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/driver.hpp"
@@ -122,6 +123,8 @@ int run_command(const RunOptions& options) {
   DiagnosticsCsv csv(folder / "diagnostics.csv");
   StepLog step_log(folder / "steps.log");
   io::SnapshotSeries snapshots(scene, sim, folder);
+  io::FrameDataSeries frame_data(folder, scene.frame_data,
+                                 {scene.file.string(), scene.resolved_toml, scene.fps, movie.render});
 
   const Schedule schedule{.start = sim.time(),
                           .interval = scene.output_interval,
@@ -152,7 +155,9 @@ int run_command(const RunOptions& options) {
   };
   observer.on_output = [&](Simulation& s, int output, const Diagnostics& d) {
     csv.write(d, s.steps(), s.gas().size());
-    pipeline.submit(views.view(s));
+    io::FrameRecord frame = views.record(s);
+    if (frame_data.enabled()) frame_data.submit(frame);
+    pipeline.submit(std::move(frame.view));
     snapshots.on_output(s, output);
     ++progress.outputs;
     return Verdict::go_on;
@@ -164,6 +169,14 @@ int run_command(const RunOptions& options) {
     display.message(fmt::format("  {} snapshots in {}: {:.1f} MB, {:.2f} s writing",
                                 snapshots.written(), snapshots.folder().string(),
                                 snapshots.bytes() / 1e6, snapshots.seconds()));
+  frame_data.finish();
+  if (frame_data.written() > 0)
+    display.message(fmt::format(
+        "  {} frames of frame data in {}: {:.1f} MB ({:.1f} bytes per particle per frame), "
+        "{:.2f} s writing beside the run",
+        frame_data.written(), frame_data.folder().string(), frame_data.bytes() / 1e6,
+        frame_data.bytes() / std::max<double>(frame_data.particle_frames(), 1),
+        frame_data.seconds()));
   report(sim, true);
   display.finish();
   pipeline.finish();

@@ -10,3 +10,14 @@ add_library(sphlab_io STATIC
 target_include_directories(sphlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_io PUBLIC sphlab_sim hdf5::hdf5 fmt::fmt)
 target_compile_definitions(sphlab_io PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")
+
+# Frame data ("small dumps"): every frame's FrameView as the movie got it, so that `sphlab
+# render` can film a run again and a resumed run can re-draw its first frames. Its own library
+# because it speaks render/'s FrameView, which the snapshots (sim/ only) must not see.
+add_library(sphlab_frame_data STATIC
+  frame_data.cpp
+  frame_data_series.cpp
+)
+target_include_directories(sphlab_frame_data PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_frame_data PUBLIC sphlab_io sphlab_render fmt::fmt)
+target_compile_definitions(sphlab_frame_data PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")

@@ -135,6 +135,12 @@ hid_t Writer::dataset_with_type(hid_t group, std::string_view name, const void* 
   return open_.back().get();
 }
 
+void Writer::link(hid_t group, std::string_view existing, std::string_view name) {
+  const std::string from(existing), to(name);
+  if (H5Lcreate_hard(group, from.c_str(), group, to.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+    fail(fmt::format("could not link {} to {}", to, from));
+}
+
 void Writer::close() {
   if (!file_.valid()) return;
   const bool flushed = H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) >= 0;
@@ -162,12 +168,13 @@ std::vector<std::string> components(std::string_view path) {
 
 }  // namespace
 
-Reader::Reader(const std::filesystem::path& file) : path_(file) {
+Reader::Reader(const std::filesystem::path& file, std::string expected)
+    : path_(file), expected_(std::move(expected)) {
   silence_errors();
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) fail("no such file");
   const htri_t signature = H5Fis_hdf5(file.c_str());
-  if (signature <= 0) fail("not an HDF5 file (expected a snapshot written by sphlab run)");
+  if (signature <= 0) fail(fmt::format("not an HDF5 file (expected {})", expected_));
   file_ = Handle(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file_.valid()) fail("the HDF5 file is truncated or damaged and cannot be opened");
 }
@@ -193,7 +200,7 @@ bool Reader::has_attribute(std::string_view object, std::string_view name) const
 
 Handle Reader::open_attribute(std::string_view object, std::string_view name) const {
   if (!has_attribute(object, name))
-    fail(fmt::format("{} has no attribute \"{}\" (expected a sphlab snapshot)", object, name));
+    fail(fmt::format("{} has no attribute \"{}\" (expected {})", object, name, expected_));
   const std::string where(object), key(name);
   Handle attribute(H5Aopen_by_name(file_.get(), where.c_str(), key.c_str(), H5P_DEFAULT, H5P_DEFAULT),
                    H5Aclose);
@@ -247,7 +254,7 @@ void Reader::read_attribute(std::string_view object, std::string_view name, void
 
 std::vector<std::pair<std::string, std::variant<double, std::string>>> Reader::attributes(
     std::string_view object) const {
-  if (!has(object)) fail(fmt::format("no group {} (expected a sphlab snapshot)", object));
+  if (!has(object)) fail(fmt::format("no group {} (expected {})", object, expected_));
   const std::string where(object);
   const Handle group(H5Oopen(file_.get(), where.c_str(), H5P_DEFAULT), H5Oclose);
   if (!group.valid()) fail(fmt::format("cannot open {}", object));
@@ -283,7 +290,7 @@ std::vector<std::pair<std::string, std::variant<double, std::string>>> Reader::a
 
 void Reader::read_dataset(std::string_view path, void* values, std::size_t rows,
                           std::size_t columns, hid_t memory_type) const {
-  if (!has(path)) fail(fmt::format("no dataset {} (expected a sphlab snapshot)", path));
+  if (!has(path)) fail(fmt::format("no dataset {} (expected {})", path, expected_));
   const std::string where(path);
   const Handle dataset(H5Dopen2(file_.get(), where.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) fail(fmt::format("{} is not a dataset", path));

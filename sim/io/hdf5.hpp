@@ -105,6 +105,8 @@ class Writer {
   template <class T>
   hid_t dataset(hid_t group, std::string_view name, std::span<const T> values,
                 std::size_t columns = 1);
+  // A second name for an existing object of `group` (a hard link: no data is copied).
+  void link(hid_t group, std::string_view existing, std::string_view name);
   // Flushes and closes the file; throws if that fails (a full disk shows here).
   void close();
 
@@ -139,7 +141,8 @@ hid_t Writer::dataset(hid_t group, std::string_view name, std::span<const T> val
 // does not decode throws SnapshotError naming the file and the object.
 class Reader {
  public:
-  explicit Reader(const std::filesystem::path& file);
+  // `expected` names what the file should be in the messages ("a sphlab snapshot").
+  explicit Reader(const std::filesystem::path& file, std::string expected = "a sphlab snapshot");
 
   bool has(std::string_view path) const;  // a group or dataset
   bool has_attribute(std::string_view object, std::string_view name) const;
@@ -170,6 +173,7 @@ class Reader {
                     hid_t memory_type) const;
 
   std::filesystem::path path_;
+  std::string expected_;
   Handle file_;
 };
 

@@ -198,6 +198,7 @@ void read_output(TableReader output, Scene& s) {
   const double frame_interval = s.output_interval / u.time;
   s.snapshot_interval =
       output.number("snapshot_interval", 10 * frame_interval, {frame_interval, INFINITY}) * u.time;
+  s.frame_data = output.boolean("frame_data", true);
   output.finish();
 }
 
@@ -420,10 +421,12 @@ void read_render(TableReader render, Scene& s) {
 
 }  // namespace
 
+namespace {
+
 // A reader that needs another table's values comes after it; of several problems in a file, the
 // first one met is reported.
-Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  toml::table root = parse_scene_file(file);
+Scene read_scene(const std::filesystem::path& file, toml::table root,
+                 const std::vector<std::string>& overrides) {
   for (const auto& assignment : overrides) apply_override(root, assignment, file);
   std::ostringstream resolved;
   resolved << root;
@@ -460,6 +463,17 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   top.finish();
   check_physical_limits(s);
   return s;
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return read_scene(file, parse_scene_file(file), overrides);
+}
+
+Scene load_scene_text(const std::filesystem::path& file, const std::string& toml_text,
+                      const std::vector<std::string>& overrides) {
+  return read_scene(file, parse_scene_text(file, toml_text), overrides);
 }
 
 }  // namespace sphlab

@@ -109,6 +109,8 @@ struct Scene {
   // after it, and at the end.
   bool snapshots = true;
   double snapshot_interval = 0;  // s
+  // Frame data (sim/io/frame_data): every frame's view, for `sphlab render` to film it again.
+  bool frame_data = true;
 
   std::size_t particles = 0;
   int width = 1280, height = 720;
@@ -125,5 +127,8 @@ struct Scene {
 // Reads and checks a scene file with --set overrides applied ("physics.gravity.method=direct").
 // Any problem throws SceneError naming the file, the key and what was expected.
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+// The same for a scene stored as text (a run's resolved scene), named `file` in messages.
+Scene load_scene_text(const std::filesystem::path& file, const std::string& toml_text,
+                      const std::vector<std::string>& overrides);
 
 }  // namespace sphlab

@@ -209,6 +209,16 @@ void TableReader::finish() const {
   }
 }
 
+namespace {
+
+SceneError syntax_error(const std::filesystem::path& file, const toml::parse_error& error) {
+  return SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(),
+                                error.source().begin.line, error.source().begin.column,
+                                error.description()));
+}
+
+}  // namespace
+
 toml::table parse_scene_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
@@ -216,9 +226,15 @@ toml::table parse_scene_file(const std::filesystem::path& file) {
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& error) {
-    throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(),
-                                 error.source().begin.line, error.source().begin.column,
-                                 error.description()));
+    throw syntax_error(file, error);
+  }
+}
+
+toml::table parse_scene_text(const std::filesystem::path& file, const std::string& text) {
+  try {
+    return toml::parse(text, file.string());
+  } catch (const toml::parse_error& error) {
+    throw syntax_error(file, error);
   }
 }
 

@@ -100,6 +100,8 @@ T TableReader::choice(std::string_view key, T fallback, std::initializer_list<Na
 
 // Parses a scene file, reporting syntax errors with their line.
 toml::table parse_scene_file(const std::filesystem::path& file);
+// The same for a scene held as text, named `file` in messages.
+toml::table parse_scene_text(const std::filesystem::path& file, const std::string& text);
 
 // Applies one --set key.path=value: the value is read as TOML (a number, boolean, array or
 // quoted string), or as a bare string when it is not valid TOML ("fmm").

@@ -10,3 +10,13 @@ sphlab_test(test_app LABEL unit
 target_compile_definitions(test_app PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_app sphlab)
+
+# `sphlab render` through the built program on a small run (a few seconds), its movies read back
+# with the render tests' own libav and libpng readers.
+sphlab_test(test_render_command LABEL unit
+  SOURCES test_render_command.cpp ${PROJECT_SOURCE_DIR}/tests/render/media_readers.cpp
+  LIBS sphlab_render PkgConfig::LIBAV PNG::PNG)
+target_include_directories(test_render_command PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_render_command PRIVATE
+  SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_render_command sphlab)

@@ -16,6 +16,7 @@
 
 #include "sim/app/run_folder.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/text_file.hpp"
 
 namespace sphlab::app {
 namespace {
@@ -24,14 +25,8 @@ namespace fs = std::filesystem;
 
 const fs::path roche_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "roche.toml";
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string quote(const std::string& text) {
-  return "'" + text + "'";
-}
+using testing::quote;
+const auto read = testing::read_file;
 
 class CommandLine : public ::testing::Test {
  protected:

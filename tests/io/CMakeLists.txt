@@ -11,3 +11,8 @@ sphlab_test(test_io_clients LABEL validation
 target_compile_definitions(test_io_clients PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_io_clients sphlab)
+
+# Frame data: read back bit for bit, drawn again to the live frame's pixels, damage refused.
+sphlab_test(test_frame_data LABEL unit
+  SOURCES test_frame_data.cpp
+  LIBS sphlab_frame_views sphlab_frame_data)
