@@ -173,10 +173,10 @@ int run_command(const RunOptions& options) {
   if (frame_data.written() > 0)
     display.message(fmt::format(
         "  {} frames of frame data in {}: {:.1f} MB ({:.1f} bytes per particle per frame), "
-        "{:.2f} s writing beside the run",
+        "{:.2f} s writing beside the run ({:.2f} s of CPU)",
         frame_data.written(), frame_data.folder().string(), frame_data.bytes() / 1e6,
         frame_data.bytes() / std::max<double>(frame_data.particle_frames(), 1),
-        frame_data.seconds()));
+        frame_data.seconds(), frame_data.cpu_seconds()));
   report(sim, true);
   display.finish();
   pipeline.finish();

@@ -1,5 +1,7 @@
 #include "sim/io/frame_data_series.hpp"
 
+#include <time.h>
+
 #include <utility>
 
 #include "common/stopwatch.hpp"
@@ -11,6 +13,14 @@ namespace {
 // Frames waiting for the writer before submit() blocks: enough to ride out a slow disk for a
 // moment, few enough that their copies (about 40 bytes per particle each) stay small.
 constexpr std::size_t queue_capacity = 3;
+
+// CPU time of the calling thread: what writing took from the cores the simulation shares, which
+// its wall time on a busy machine overstates.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 }  // namespace
 
@@ -67,6 +77,7 @@ void FrameDataSeries::run_writer() {
     lock.unlock();
     space_.notify_one();
     const Stopwatch clock;
+    const double cpu_start = thread_cpu_seconds();
     std::exception_ptr error;
     std::uintmax_t size = 0;
     const std::filesystem::path file = frame_path(run_folder_, index);
@@ -79,6 +90,7 @@ void FrameDataSeries::run_writer() {
     lock.lock();
     writing_ = false;
     seconds_ += clock.seconds();
+    cpu_seconds_ += thread_cpu_seconds() - cpu_start;
     if (error) {
       error_ = error;
       queue_.clear();  // a later frame would leave a gap after the one that failed
@@ -107,6 +119,10 @@ std::uintmax_t FrameDataSeries::particle_frames() const {
 double FrameDataSeries::seconds() const {
   std::lock_guard lock(mutex_);
   return seconds_;
+}
+double FrameDataSeries::cpu_seconds() const {
+  std::lock_guard lock(mutex_);
+  return cpu_seconds_;
 }
 
 }  // namespace sphlab::io

@@ -39,6 +39,7 @@ class FrameDataSeries {
   std::uintmax_t bytes() const;
   std::uintmax_t particle_frames() const;  // particles summed over the frames written
   double seconds() const;                  // wall time the writer thread spent writing
+  double cpu_seconds() const;              // CPU time it spent (all of it its own thread's)
 
  private:
   void run_writer();
@@ -54,7 +55,7 @@ class FrameDataSeries {
   std::exception_ptr error_;
   std::size_t written_ = 0;
   std::uintmax_t bytes_ = 0, particle_frames_ = 0;
-  double seconds_ = 0;
+  double seconds_ = 0, cpu_seconds_ = 0;
   std::thread writer_;
 };
 
