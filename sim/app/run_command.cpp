@@ -18,6 +18,8 @@
 #include "sim/app/run_limits.hpp"
 #include "sim/app/stop_signals.hpp"
 #include "sim/io/checkpoint.hpp"
+#include "sim/io/frame_data.hpp"
+#include "sim/io/frame_data_series.hpp"
 #include "sim/io/snapshot_series.hpp"
 #include "sim/run/diagnostics_csv.hpp"
 #include "sim/run/driver.hpp"
@@ -58,6 +60,20 @@ void report_jeans_ratios(const Scene& scene, const Simulation& sim, ProgressDisp
 // How often the progress line is refreshed (wall seconds): a terminal redraws it in place.
 constexpr double progress_refresh_seconds = 0.25;
 
+
+// Submits the stored frames 0 .. count - 1 as the run filmed them (their stored cameras).
+void film_stored_frames(const std::filesystem::path& folder, int count, FrameViews& views,
+                        render::MoviePipeline& pipeline, ProgressDisplay& display) {
+  const Stopwatch clock;
+  for (int k = 0; k < count; ++k) {
+    pipeline.submit(views.refilm(io::read_frame(io::frame_path(folder, k)), false));
+    const double wall = clock.seconds();
+    display.show(fmt::format("filming the movie from its frame data: frame {} / {}  wall {}",
+                             k + 1, count, format_clock(wall)),
+                 wall, k + 1 == count);
+  }
+  display.finish();
+}
 
 // The scene to run and, when resuming, the checkpoint to go on from; exit status 2 with one
 // line for either that cannot be used.
@@ -215,12 +231,30 @@ int run_command(const RunOptions& options) {
     views.restore_follow_state({checkpoint->camera_smoothed, checkpoint->camera_time});
   render::MovieSettings movie;
   movie.render = views.settings(sim);
+  // A resumed run films its movie from the frame data when it ends, every frame with the
+  // settings the run began with (its colour range came from the first state), so that the
+  // movie is the uninterrupted run's; it keeps simulating meanwhile, instead of first drawing
+  // the frames before its checkpoint again.
+  bool film_at_end = false;
+  if (checkpoint && scene.frame_data) {
+    try {
+      movie.render = io::read_run_record(folder).settings;
+      film_at_end = true;
+    } catch (const io::FrameDataError& error) {
+      display.message(fmt::format("  note: {}; the movie will hold only the frames from here on",
+                                  error.what()));
+    }
+  } else if (checkpoint) {
+    display.message("  note: [output] frame_data = false, so the movie will hold only the frames "
+                    "from here on");
+  }
   movie.video.width = movie.render.width;
   movie.video.height = movie.render.height;
   movie.video.fps = scene.fps;
   movie.video.output = folder / (stem + ".mp4");
   if (options.frames || scene.render.write_frames) movie.frame_folder = folder / "frames";
-  render::MoviePipeline pipeline(movie);
+  std::optional<render::MoviePipeline> pipeline;
+  if (!film_at_end) pipeline.emplace(movie);
   std::optional<DiagnosticsCsv> csv;
   std::optional<StepLog> step_log;
   if (checkpoint) {
@@ -233,6 +267,10 @@ int run_command(const RunOptions& options) {
   io::SnapshotSeries snapshots(scene, sim, folder);
   if (checkpoint) snapshots.resume(checkpoint->snapshots);
   int frames = checkpoint ? checkpoint->frames : 0;  // in the movie, earlier parts included
+  // A resumed run keeps the frames stored before its checkpoint.
+  io::FrameDataSeries frame_data(folder, scene.frame_data,
+                                 {scene.file.string(), scene.resolved_toml, scene.fps, movie.render},
+                                 static_cast<std::size_t>(frames));
 
   const Schedule schedule{.start = scene.start_time,
                           .interval = scene.output_interval,
@@ -310,7 +348,9 @@ int run_command(const RunOptions& options) {
   };
   observer.on_output = [&](Simulation& s, int output, const Diagnostics& d) {
     csv->write(d, s.steps(), s.gas().size());
-    pipeline.submit(views.view(s));
+    io::FrameRecord frame = views.record(s);
+    if (frame_data.enabled()) frame_data.submit(frame);
+    if (pipeline) pipeline->submit(std::move(frame.view));
     ++frames;
     snapshots.on_output(s, output);
     if (output == 0) record.first = d;
@@ -337,13 +377,25 @@ int run_command(const RunOptions& options) {
     display.message(fmt::format("  {} checkpoint(s) written to {}: {:.1f} MB, {:.2f} s writing",
                                 checkpoints.written, checkpoint_file.string(),
                                 checkpoints.bytes / 1e6, checkpoints.seconds));
+  frame_data.finish();
+  if (frame_data.written() > 0)
+    display.message(fmt::format(
+        "  {} frames of frame data in {}: {:.1f} MB ({:.1f} bytes per particle per frame), "
+        "{:.2f} s writing beside the run ({:.2f} s of CPU)",
+        frame_data.written(), frame_data.folder().string(), frame_data.bytes() / 1e6,
+        frame_data.bytes() / std::max<double>(frame_data.particle_frames(), 1),
+        frame_data.seconds(), frame_data.cpu_seconds()));
   report(sim, true);
   display.finish();
-  pipeline.finish();
+  if (film_at_end) {
+    pipeline.emplace(movie);
+    film_stored_frames(folder, frames, views, *pipeline, display);
+  }
+  pipeline->finish();
   csv->commit();
   step_log->commit();
 
-  const render::PipelineStats video = pipeline.stats();
+  const render::PipelineStats video = pipeline->stats();
   const ConservationErrors errors = conservation_errors(outcome.first, outcome.last);
   fmt::print(
       "sphlab: wrote {} ({} frames, {:.1f} s at {} fps), {} and steps.log\n"

@@ -205,6 +205,7 @@ void read_output(TableReader output, Scene& s) {
       output.number("snapshot_interval", 10 * frame_interval, {frame_interval, INFINITY}) * u.time;
   // A year of wall time: beyond it a checkpoint interval is a mistake, not a wish.
   s.checkpoint_minutes = output.number("checkpoint_minutes", 5, {0, 525'600});
+  s.frame_data = output.boolean("frame_data", true);
   output.finish();
 }
 

@@ -114,6 +114,8 @@ struct Scene {
   // A checkpoint every this many minutes of wall time (and when the run is asked to stop by
   // SIGINT or SIGTERM); 0: only then.
   double checkpoint_minutes = 5;
+  // Frame data (sim/io/frame_data): every frame's view, for `sphlab render` to film it again.
+  bool frame_data = true;
 
   std::size_t particles = 0;
   int width = 1280, height = 720;

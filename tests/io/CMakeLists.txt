@@ -19,3 +19,8 @@ sphlab_test(test_restart LABEL validation
 target_compile_definitions(test_restart PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_restart sphlab)
+
+# Frame data: read back bit for bit, drawn again to the live frame's pixels, damage refused.
+sphlab_test(test_frame_data LABEL unit
+  SOURCES test_frame_data.cpp
+  LIBS sphlab_frame_views sphlab_frame_data)
