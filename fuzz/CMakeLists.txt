@@ -7,7 +7,9 @@ set(fuzz_scene_reader_libs sphlab_sim)
 set(fuzz_relax_cache_libs sphlab_sim)
 set(fuzz_report_json_libs sphlab_report)
 set(fuzz_snapshot_libs sphlab_io)
-set(fuzz_targets scene_reader relax_cache report_json snapshot)
+set(fuzz_checkpoint_libs sphlab_io)
+set(fuzz_frame_data_libs sphlab_frame_data)
+set(fuzz_targets scene_reader relax_cache report_json snapshot checkpoint frame_data)
 
 # The seeds: the committed ones (fuzz/corpus/), the shipped scenes, gathered here so that a new
 # scene is a seed at once, and the binary ones written by the program's own writers at build
@@ -19,9 +21,10 @@ foreach(scene IN LISTS shipped_scenes)
   configure_file(${scene} ${seeds}/scene_reader/${name} COPYONLY)
 endforeach()
 add_executable(sphlab_fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(sphlab_fuzz_make_seeds PRIVATE sphlab_io sphlab_report)
+target_link_libraries(sphlab_fuzz_make_seeds PRIVATE sphlab_io sphlab_frame_data sphlab_report)
 set(generated_seeds ${seeds}/relax_cache/entry.bin ${seeds}/report_json/report.json
-                    ${seeds}/snapshot/snapshot.hdf5)
+                    ${seeds}/snapshot/snapshot.hdf5 ${seeds}/checkpoint/payload.bin
+                    ${seeds}/frame_data/frame_00000.hdf5)
 add_custom_command(OUTPUT ${generated_seeds}
   COMMAND sphlab_fuzz_make_seeds ${seeds}
   DEPENDS sphlab_fuzz_make_seeds
@@ -39,7 +42,7 @@ add_custom_target(fuzz)
 foreach(target IN LISTS fuzz_targets)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   set(target_seeds ${corpus} ${seeds}/${target})
-  list(FILTER target_seeds EXCLUDE REGEX "/corpus/(relax_cache|report_json|snapshot)$")
+  list(FILTER target_seeds EXCLUDE REGEX "/corpus/(relax_cache|report_json|snapshot|checkpoint|frame_data)$")
   file(MAKE_DIRECTORY ${seeds}/${target})
 
   add_executable(sphlab_fuzz_replay_${target} ${target}.cpp replay_main.cpp)

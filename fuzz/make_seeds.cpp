@@ -5,9 +5,14 @@
 //   DIR/snapshot/snapshot.hdf5   a snapshot of three gas particles and a point mass
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "fuzz/fuzz_support.hpp"
 #include "sim/ic/relax_cache.hpp"
+#include "sim/io/checkpoint.hpp"
+#include "sim/io/frame_data.hpp"
 #include "sim/io/snapshot.hpp"
 #include "validate/report/json_io.hpp"
 
@@ -108,6 +113,62 @@ void snapshot_seed(const fs::path& folder) {
   fs::remove(io::xdmf_path_for(file));  // the XDMF beside it is not what the reader reads
 }
 
+// A checkpoint's payload (its named fields; the target seals them), of a state of three gas
+// particles and a point mass.
+void checkpoint_seed(const fs::path& folder) {
+  io::Checkpoint c;
+  c.scene_toml = "[time]\nend = 1\n";
+  c.scene_file = "scenes/seed.toml";
+  c.threads = 1;
+  c.gas.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    c.gas.position[i] = Vec3(double(i), 0, 0);
+    c.gas.mass[i] = 1;
+    c.gas.smoothing_length[i] = 0.5;
+    c.gas.id[i] = static_cast<std::uint32_t>(i);
+  }
+  PointMass planet;
+  planet.name = "planet";
+  planet.mass = 10;
+  c.points = {planet};
+  c.diagnostics_csv = "t,dt\n0,1\n";
+  c.steps_log = "step time\n1 1\n";
+  c.camera_follows = true;
+  c.camera_smoothed = std::array<double, 3>{1, 2, 3};
+  const fs::path file = folder / "checkpoint.sphlab";
+  io::write_checkpoint(file, c);
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::remove(file);
+  const std::size_t header = io::sealed_checkpoint("").size() - sizeof(std::uint64_t);
+  fuzz::write_bytes(folder / "payload.bin",
+                    std::string_view(bytes).substr(header, bytes.size() - header - sizeof(std::uint64_t)));
+}
+
+// A frame of three particles from two bodies, one marker and a Roche circle.
+void frame_seed(const fs::path& folder) {
+  io::FrameRecord r;
+  render::FrameView& v = r.view;
+  v.time = 60;
+  v.position = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  v.smoothing_length = {0.5, 0.5, 0.5};
+  v.scalar = {1, 2, 3};
+  v.mass = {1, 1, 1};
+  v.body = {0, 0, 1};
+  v.id = {0, 1, 2};
+  v.body_colours = {{1, 0, 0}, {0, 0, 1}};
+  v.markers = {render::Marker{{5, 0, 0}, 1, {1, 1, 1}, false}};
+  v.circles = {render::DashedCircle{{5, 0, 0}, 3, {0, 0, 1}, {1, 1, 1}}};
+  r.density = {1, 2, 3};
+  r.internal_energy = {4, 5, 6};
+  r.speed = {0, 1, 2};
+  r.marker_body = {1};
+  r.body_centre = {{0.5, 0, 0}, {0, 1, 0}};
+  r.body_mass = {2, 1};
+  io::write_frame(folder / "frame_00000.hdf5", r);
+  io::read_frame(folder / "frame_00000.hdf5");  // the seed must be one the reader takes
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,10 +177,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path dir = argv[1];
-  for (const char* target : {"relax_cache", "report_json", "snapshot"})
+  for (const char* target : {"relax_cache", "report_json", "snapshot", "checkpoint", "frame_data"})
     fs::create_directories(dir / target);
   relax_seed(dir / "relax_cache");
   report_seed(dir / "report_json");
   snapshot_seed(dir / "snapshot");
+  checkpoint_seed(dir / "checkpoint");
+  frame_seed(dir / "frame_data");
   return 0;
 }

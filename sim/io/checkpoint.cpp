@@ -37,6 +37,17 @@ std::uint64_t fnv1a(std::string_view bytes) {
   return hash;
 }
 
+// Bytes of a damaged file shown in a message: printable ASCII as it is, the rest as \xNN, so
+// the message stays one line whatever the file holds.
+std::string printable(std::string_view bytes) {
+  std::string out;
+  for (const char c : bytes) {
+    const auto u = static_cast<unsigned char>(c);
+    out += u >= 0x20 && u < 0x7f ? std::string(1, c) : fmt::format("\\x{:02x}", u);
+  }
+  return out;
+}
+
 template <class T>
 constexpr bool is_plain = std::is_arithmetic_v<T> || std::is_same_v<T, Vec3>;
 
@@ -143,7 +154,7 @@ class Reader {
     take(&length, sizeof length, name);
     if (length != name.size() || rest_.substr(0, length) != name)
       fail(fmt::format("expected field '{}', found '{}'", name,
-                       rest_.substr(0, std::min<std::size_t>(length, 40))));
+                       printable(rest_.substr(0, std::min<std::size_t>(length, 40)))));
     rest_.remove_prefix(length);
     std::uint8_t element = 0;
     std::uint64_t n = 0;
@@ -248,11 +259,13 @@ void members(Archive& a, C& c) requires std::is_same_v<std::remove_const_t<C>, C
   a("scene", scene_toml), a("scene file", scene_file), a("threads", threads), a("gas", gas);
   std::uint64_t point_count = points.size();
   a("point masses", point_count);
-  if constexpr (!std::is_const_v<C>) {
-    if (point_count > 1u << 20) throw std::length_error("absurd point-mass count");
-    points.resize(point_count);
+  if constexpr (std::is_const_v<C>) {
+    for (const auto& point : points) a("point mass", point);
+  } else {
+    // One at a time, not resized to the count first: a damaged count then fails at the first
+    // point the file does not hold instead of allocating for all of them.
+    for (std::uint64_t k = 0; k < point_count; ++k) a("point mass", points.emplace_back());
   }
-  for (auto& point : points) a("point mass", point);
   a("stepping", stepping), a("drive", drive), a("particle steps", particle_steps);
   a("wall seconds", wall_seconds), a("diagnostics.csv", diagnostics_csv);
   a("steps.log", steps_log), a("snapshots", snapshots), a("frames", frames);
@@ -298,17 +311,22 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& run_folder) {
   return run_folder / "checkpoint" / "checkpoint.sphlab";
 }
 
-std::uintmax_t write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
-  Writer payload;
-  members(payload, checkpoint);
+std::string sealed_checkpoint(std::string_view payload) {
   std::string bytes(magic);
-  const std::uint64_t length = payload.bytes().size();
+  const std::uint64_t length = payload.size();
   bytes.append(reinterpret_cast<const char*>(&format_version), sizeof format_version);
   bytes.append(reinterpret_cast<const char*>(&byte_order_mark), sizeof byte_order_mark);
   bytes.append(reinterpret_cast<const char*>(&length), sizeof length);
-  bytes.append(payload.bytes());
+  bytes.append(payload);
   const std::uint64_t checksum = fnv1a(bytes);
   bytes.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+  return bytes;
+}
+
+std::uintmax_t write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint) {
+  Writer payload;
+  members(payload, checkpoint);
+  const std::string bytes = sealed_checkpoint(payload.bytes());
   std::error_code ignored;
   std::filesystem::create_directories(file.parent_path(), ignored);
   write_file_atomically(file, bytes);
@@ -342,7 +360,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
 
   Checkpoint checkpoint;
   Reader reader(std::string_view(bytes).substr(header, length), file);
-  members(reader, checkpoint);
+  try {
+    members(reader, checkpoint);
+  } catch (const std::length_error& error) {
+    reader.fail(error.what());
+  }
   if (!reader.done()) reader.fail("bytes left over after the last field");
   check_consistent(checkpoint, reader);
   return checkpoint;

@@ -18,6 +18,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/core/particles.hpp"
@@ -69,6 +70,11 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& run_folder);
 // std::runtime_error naming the file (a full disk), leaving the previous one untouched.
 // Returns the bytes written.
 std::uintmax_t write_checkpoint(const std::filesystem::path& file, const Checkpoint& checkpoint);
+
+// The file's bytes around a payload of named fields: the header (format, version, byte order,
+// length) and the checksum. write_checkpoint writes its fields through this; the fuzz target
+// seals what it is given, so that the parser behind the checksum is what it tests.
+std::string sealed_checkpoint(std::string_view payload);
 
 // Throws CheckpointError naming the file: missing, not a checkpoint, another format version,
 // truncated, damaged (checksum), or with arrays of inconsistent lengths or non-finite state.

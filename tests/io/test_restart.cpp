@@ -1,6 +1,7 @@
 // Runs that outlive the process, through the program as a user meets it: a run killed with
 // SIGKILL after its first checkpoint and resumed writes what the uninterrupted run writes
-// (diagnostics.csv, steps.log but for its wall times, every snapshot byte for byte); SIGINT and
+// (diagnostics.csv, steps.log but for its wall times, every snapshot and the movie byte for
+// byte); SIGINT and
 // SIGTERM stop a run with a playable movie, its diagnostics, a checkpoint and exit 130 or 143;
 // and a resume that cannot be the same run is refused with exit 2 naming why.
 #include <gtest/gtest.h>
@@ -105,6 +106,11 @@ std::string without_wall_times(const std::string& log) {
 
 void expect_same_outputs(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(read_file(a / "diagnostics.csv"), read_file(b / "diagnostics.csv"));
+  // The resumed run films the whole movie from its frame data, which draws the live frames'
+  // pixels exactly, and the encoder is deterministic: the same file.
+  const std::string movie = read_file(a / "collapse.mp4");
+  EXPECT_GT(movie.size(), 1000u);
+  EXPECT_TRUE(movie == read_file(b / "collapse.mp4")) << "the resumed run's movie differs";
   EXPECT_EQ(without_wall_times(read_file(a / "steps.log")),
             without_wall_times(read_file(b / "steps.log")));
   int compared = 0;
