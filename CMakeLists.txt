@@ -53,6 +53,7 @@ add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(validate)
+add_subdirectory(sim/analysis)
 add_subdirectory(sim/io)
 add_subdirectory(sim/app)
 

@@ -420,6 +420,21 @@ void read_render(TableReader render, Scene& s) {
   render.finish();
 }
 
+OutcomeSpec read_outcomes(TableReader outcomes, const Scene& s) {
+  OutcomeSpec o;
+  o.bound_body = outcomes.text("bound_mass", "");
+  if (!o.bound_body.empty() &&
+      std::none_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
+        return b.name == o.bound_body && b.kind == BodySpec::Kind::gas;
+      }))
+    outcomes.fail("bound_mass", fmt::format("expected the name of a gas body, got \"{}\"", o.bound_body));
+  o.escaping_mass = outcomes.boolean("escaping_mass", false);
+  o.sink_mass = outcomes.boolean("sink_mass", false);
+  o.central_density = outcomes.boolean("central_density", false);
+  outcomes.finish();
+  return o;
+}
+
 }  // namespace
 
 // A reader that needs another table's values comes after it; of several problems in a file, the
@@ -460,6 +475,7 @@ Scene scene_from(toml::table root, const std::filesystem::path& file,
   s.cache_relaxed_bodies = top.boolean("cache_relaxed_bodies", true);
   s.camera = read_camera(top.table("camera"), s);
   read_render(top.table("render"), s);
+  s.outcomes = read_outcomes(top.table("outcomes"), s);
 
   top.finish();
   check_physical_limits(s);

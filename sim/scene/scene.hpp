@@ -89,6 +89,14 @@ struct RenderSpec {
   bool write_frames = false;       // PNG per frame beside the movie
 };
 
+// What a sweep measures on each member's final snapshot (the [outcomes] table; sim/analysis).
+struct OutcomeSpec {
+  std::string bound_body;  // the self-bound mass of this gas body; empty: not measured
+  bool escaping_mass = false;    // gas unbound from the whole system
+  bool sink_mass = false;        // mass and number of sinks
+  bool central_density = false;  // the largest gas density
+};
+
 // A scene file, parsed and checked, in SI units.
 struct Scene {
   std::filesystem::path file;
@@ -122,6 +130,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::optional<CollisionSpec> collision;
   bool cache_relaxed_bodies = true;
+  OutcomeSpec outcomes;
 
   std::size_t frame_count() const;
 };

@@ -1,0 +1,5 @@
+# Outcome measures of a state (bound mass, escaping mass, sinks, central density): a leaf on
+# plain arrays, so that sweeps and tests use it without the simulation or HDF5.
+add_library(sphlab_analysis STATIC outcomes.cpp)
+target_include_directories(sphlab_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphlab_analysis PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
