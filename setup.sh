@@ -14,6 +14,7 @@ packages=(
   libgsl-dev libgtest-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libfreetype-dev fonts-dejavu-core python3-matplotlib
   libhdf5-dev python3-h5py python3-yt splash
+  parallel slurm-wlm munge
 )
 
 missing=()

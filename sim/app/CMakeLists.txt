@@ -8,6 +8,15 @@ target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render)
 add_library(sphlab_run_support STATIC run_folder.cpp run_limits.cpp)
 target_link_libraries(sphlab_run_support PUBLIC sphlab_common PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
 
+# A sweep's plan (members, their names), manifest and report, and the outcomes measured on a
+# member's folder: apart from the program so that tests check them directly.
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(sphlab_sweep STATIC sweep_plan.cpp sweep_manifest.cpp sweep_report.cpp
+                                sweep_outcomes.cpp)
+target_link_libraries(sphlab_sweep PUBLIC sphlab_common nlohmann_json::nlohmann_json
+                      PRIVATE sphlab_io sphlab_analysis fmt::fmt)
+target_compile_definitions(sphlab_sweep PRIVATE SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The sphlab program: the command line on top of the sim, render and validate libraries.
 add_executable(sphlab
   main.cpp
@@ -20,10 +29,11 @@ add_executable(sphlab
   progress_display.cpp
   validate_command.cpp
   export_command.cpp
+  sweep_command.cpp
 )
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render sphlab_validation CLI11::CLI11
                       fmt::fmt)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support)
+target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support sphlab_sweep)
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

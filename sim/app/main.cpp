@@ -14,6 +14,7 @@
 #include "sim/app/export_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/run_limits.hpp"
+#include "sim/app/sweep_command.hpp"
 #include "sim/app/validate_command.hpp"
 
 namespace {
@@ -102,6 +103,46 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"gadget", "csv"}));
   export_snapshot->add_option("--out", export_options.out,
                               "Output file (default: the snapshot's name, .gadget or .csv)");
+  sphlab::app::SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a scene over parameter values (each member a sphlab run in DIR/runs/) and "
+               "tabulate the outcomes in DIR/sweep.csv and sweep.html");
+  sweep->add_option("scene", sweep_options.scene, "Scene file (TOML)")->required();
+  sweep->add_option("--vary", sweep_options.vary,
+                    "A scene key and its values, e.g. --vary collision.speed=7,10,16 (repeatable: "
+                    "every combination)")
+      ->expected(1)
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_flag("--zip", sweep_options.zip,
+                  "Pair the --vary lists value by value instead of taking every combination");
+  sweep->add_option("--set", sweep_options.overrides, "Override a scene key for every member")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_option("--out", sweep_options.out, "Sweep folder (default: output/sweep_<scene>/)")
+      ->check(folder_name);
+  sweep->add_option("--jobs", sweep_options.jobs,
+                    "Members at once (local: GNU parallel's --jobs; slurm: the array's %K); the "
+                    "threads are divided among them")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_option("--backend", sweep_options.backend,
+                    "local: GNU parallel on this machine; slurm: a job array and a collect job")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep->add_option("--slurm-args", sweep_options.slurm_args,
+                    "More sbatch options for both jobs, e.g. \"--partition=short --time=2:00:00\"");
+  sweep->add_flag("--dry-run", sweep_options.dry_run,
+                  "Check the members and write the manifest (and Slurm scripts); run nothing");
+  // The tasks a sweep's backends run; not for typing, so not listed in --help.
+  std::string sweep_folder;
+  std::size_t sweep_index = 0;
+  CLI::App* sweep_member = app.add_subcommand("sweep-member", "Run one member of a sweep");
+  sweep_member->group("");
+  sweep_member->add_option("folder", sweep_folder, "The sweep's folder")->required();
+  sweep_member->add_option("index", sweep_index, "The member's index")->required();
+  CLI::App* sweep_collect =
+      app.add_subcommand("sweep-collect", "Write a sweep's sweep.csv and sweep.html");
+  sweep_collect->group("");
+  sweep_collect->add_option("folder", sweep_folder, "The sweep's folder")->required();
   sphlab::app::add_bench_commands(app);
 
   // Runs after parsing, before any subcommand's callback.
@@ -132,6 +173,9 @@ int main(int argc, char** argv) {
       return sphlab::app::run_command(run_options);
     }
     if (*resume) return sphlab::app::run_command(resume_options);
+    if (*sweep) return sphlab::app::sweep_command(sweep_options);
+    if (*sweep_member) return sphlab::app::sweep_member_command(sweep_folder, sweep_index, threads);
+    if (*sweep_collect) return sphlab::app::sweep_collect_command(sweep_folder);
     if (*export_snapshot) return sphlab::app::export_command(export_options);
     if (*validate) {
       validate_options.adapt_threads = threads == 0;

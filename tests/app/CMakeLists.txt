@@ -10,3 +10,17 @@ sphlab_test(test_app LABEL unit
 target_compile_definitions(test_app PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_app sphlab)
+
+# A sweep's plan, manifest and table, without running anything.
+sphlab_test(test_sweep LABEL unit
+  SOURCES test_sweep.cpp
+  LIBS sphlab_sweep)
+
+# Sweeps through the program: refusals, --dry-run, interrupt and re-run, a failing member.
+sphlab_test(test_sweep_program LABEL validation
+  SOURCES test_sweep_program.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sweep_program PRIVATE
+  SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_sweep_program PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_sweep_program sphlab)
