@@ -341,7 +341,7 @@ int sweep_command(const SweepOptions& options) {
     return 1;
   }
   const sweep::SweepProgress before = sweep::progress_of(manifest, now_seconds());
-  print_line(fmt::format("sweep: {} members ({} done already) in {}, {} at a time on {} threads "
+  print_line(fmt::format("sweep: {} members ({} done already) in {}, {} at a time on {} thread(s) "
                          "each ({} backend)", members.size(), before.done, folder.string(), jobs,
                          threads, options.backend));
 
