@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <exception>
+#include <map>
 
 #include <unistd.h>
 
@@ -127,7 +128,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--backend", sweep_options.backend,
                     "local: GNU parallel on this machine; slurm: a job array and a collect job")
-      ->check(CLI::IsMember({"local", "slurm"}));
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, sphlab::app::SweepBackend>{
+              {"local", sphlab::app::SweepBackend::local},
+              {"slurm", sphlab::app::SweepBackend::slurm}},
+          CLI::ignore_case));
   sweep->add_option("--slurm-args", sweep_options.slurm_args,
                     "More sbatch options for both jobs, e.g. \"--partition=short --time=2:00:00\"");
   sweep->add_flag("--dry-run", sweep_options.dry_run,

@@ -326,7 +326,8 @@ int sweep_command(const SweepOptions& options) {
   manifest["folder"] = folder.string();
   manifest["jobs"] = jobs;
   manifest["threads_per_member"] = threads;
-  manifest["backend"] = options.backend;
+  const bool slurm = options.backend == SweepBackend::slurm;
+  manifest["backend"] = slurm ? "slurm" : "local";
   std::string lines;
   for (auto& member : manifest["members"]) {
     member["command"] = command_line(run_words(manifest, member, threads));
@@ -343,9 +344,9 @@ int sweep_command(const SweepOptions& options) {
   const sweep::SweepProgress before = sweep::progress_of(manifest, now_seconds());
   print_line(fmt::format("sweep: {} members ({} done already) in {}, {} at a time on {} thread(s) "
                          "each ({} backend)", members.size(), before.done, folder.string(), jobs,
-                         threads, options.backend));
+                         threads, manifest["backend"].get<std::string>()));
 
-  if (options.backend == "slurm") {
+  if (slurm) {
     try {
       fs::create_directories(folder / "slurm");
       write_file(folder / "sweep.sbatch", sbatch_script(manifest, folder, jobs, threads));

@@ -7,6 +7,9 @@
 
 namespace sphlab::app {
 
+// Where the members run: GNU parallel on this machine, or a Slurm job array.
+enum class SweepBackend { local, slurm };
+
 struct SweepOptions {
   std::filesystem::path scene;
   std::vector<std::string> vary;       // KEY=V1,V2,...
@@ -14,7 +17,7 @@ struct SweepOptions {
   std::vector<std::string> overrides;  // --set, for every member
   std::optional<std::filesystem::path> out;  // default: output/sweep_<scene stem>/
   int jobs = 1;                        // members at once (threads divided among them)
-  std::string backend = "local";       // local (GNU parallel) or slurm (a job array)
+  SweepBackend backend = SweepBackend::local;
   std::string slurm_args;              // more sbatch options, for both jobs
   bool dry_run = false;                // write the manifest and scripts, run nothing
 };

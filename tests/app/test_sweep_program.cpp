@@ -31,12 +31,12 @@ const fs::path roche_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "roche.tom
 const auto read = testing::read_file;
 
 // Three tiny Roche members (300 particles, a 64x36 movie, 0.3 h): a few seconds each here.
-std::string tiny_members(const fs::path& out) {
+std::string tiny_members(const fs::path& out, int jobs = 1) {
   return roche_scene.string() +
          " --vary 'bodies.moon.position=[11000,0,0],[14700,0,0],[22000,0,0]'"
          " --set resolution.particles=300 --set resolution.width=64 --set resolution.height=36"
-         " --set time.end=0.3 --set output.interval=0.05 --jobs 1 --threads 2 --out " +
-         out.string();
+         " --set time.end=0.3 --set output.interval=0.05 --threads 2 --jobs " + std::to_string(jobs) +
+         " --out " + out.string();
 }
 
 class SweepProgram : public ::testing::Test {
@@ -92,6 +92,23 @@ TEST_F(SweepProgram, DryRunRecordsEveryMemberPendingAndRunsNothing) {
   EXPECT_FALSE(fs::exists(out / "runs"));
   const std::string lines = read(out / "members.txt");
   EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 3) << lines;
+}
+
+TEST_F(SweepProgram, SlurmDryRunWritesAJobArrayAndAnAfterokCollectJob) {
+  const fs::path out = scratch_ / "sweep";
+  ASSERT_EQ(sphlab("sweep " + tiny_members(out, 2) + " --vary seed=1,2 --backend slurm "
+                   "--slurm-args --time=10:00 --dry-run"),
+            0)
+      << stderr_;
+  const std::string array = read(out / "sweep.sbatch");
+  EXPECT_NE(array.find("#SBATCH --array=0-5%2\n"), std::string::npos) << array;  // 3 x 2 members
+  EXPECT_NE(array.find("sweep-member"), std::string::npos);
+  EXPECT_NE(array.find("$SLURM_ARRAY_TASK_ID"), std::string::npos);
+  EXPECT_NE(read(out / "collect.sbatch").find("sweep-collect"), std::string::npos);
+  // Printed, not submitted: the array's id feeds the collect job's dependency.
+  EXPECT_NE(stderr_.find("--dependency=afterok:$id"), std::string::npos) << stderr_;
+  EXPECT_NE(stderr_.find("--time=10:00"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "runs"));
 }
 
 TEST_F(SweepProgram, RerunAfterAnInterruptRunsOnlyTheMembersNotDone) {
