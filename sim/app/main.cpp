@@ -126,13 +126,14 @@ int main(int argc, char** argv) {
                     "Members at once (local: GNU parallel's --jobs; slurm: the array's %K); the "
                     "threads are divided among them")
       ->check(CLI::Range(1, 1024));
-  sweep->add_option("--backend", sweep_options.backend,
+  // The word is turned into the enum here, once: an unknown one is refused by IsMember with the
+  // words listed, as every other choice of the command line.
+  const std::map<std::string, sphlab::app::SweepBackend> backends{
+      {"local", sphlab::app::SweepBackend::local}, {"slurm", sphlab::app::SweepBackend::slurm}};
+  std::string backend = "local";
+  sweep->add_option("--backend", backend,
                     "local: GNU parallel on this machine; slurm: a job array and a collect job")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, sphlab::app::SweepBackend>{
-              {"local", sphlab::app::SweepBackend::local},
-              {"slurm", sphlab::app::SweepBackend::slurm}},
-          CLI::ignore_case));
+      ->check(CLI::IsMember({"local", "slurm"}));
   sweep->add_option("--slurm-args", sweep_options.slurm_args,
                     "More sbatch options for both jobs, e.g. \"--partition=short --time=2:00:00\"");
   sweep->add_flag("--dry-run", sweep_options.dry_run,
@@ -178,7 +179,10 @@ int main(int argc, char** argv) {
       return sphlab::app::run_command(run_options);
     }
     if (*resume) return sphlab::app::run_command(resume_options);
-    if (*sweep) return sphlab::app::sweep_command(sweep_options);
+    if (*sweep) {
+      sweep_options.backend = backends.at(backend);
+      return sphlab::app::sweep_command(sweep_options);
+    }
     if (*sweep_member) return sphlab::app::sweep_member_command(sweep_folder, sweep_index, threads);
     if (*sweep_collect) return sphlab::app::sweep_collect_command(sweep_folder);
     if (*export_snapshot) return sphlab::app::export_command(export_options);
