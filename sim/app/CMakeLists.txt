@@ -31,6 +31,7 @@ add_executable(sphlab
   export_command.cpp
   render_command.cpp
   sweep_command.cpp
+  sweep_montage.cpp
 )
 target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render sphlab_validation CLI11::CLI11
                       fmt::fmt)

@@ -156,6 +156,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "slurm"}));
   sweep->add_option("--slurm-args", sweep_options.slurm_args,
                     "More sbatch options for both jobs, e.g. \"--partition=short --time=2:00:00\"");
+  sweep->add_option("--still", sweep_options.still,
+                    "The time of DIR/sweep.png, in the scene's time units (default: the last frame)");
   sweep->add_flag("--dry-run", sweep_options.dry_run,
                   "Check the members and write the manifest (and Slurm scripts); run nothing");
   // The tasks a sweep's backends run; not for typing, so not listed in --help.

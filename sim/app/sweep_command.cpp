@@ -1,4 +1,5 @@
 #include "sim/app/sweep_command.hpp"
+#include "sim/app/sweep_montage.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -328,6 +329,7 @@ int sweep_command(const SweepOptions& options) {
   manifest["threads_per_member"] = threads;
   const bool slurm = options.backend == SweepBackend::slurm;
   manifest["backend"] = slurm ? "slurm" : "local";
+  if (options.still) manifest["still"] = *options.still;
   std::string lines;
   for (auto& member : manifest["members"]) {
     member["command"] = command_line(run_words(manifest, member, threads));
@@ -493,6 +495,13 @@ int sweep_collect_command(const fs::path& sweep_folder) {
     const json manifest = sweep::read_manifest(folder);
     const std::string unavailable = sweep::write_report(folder, manifest);
     if (!unavailable.empty()) print_line(fmt::format("sweep: {}", unavailable));
+    const std::optional<double> still =
+        manifest.contains("still") ? std::optional<double>(manifest["still"].get<double>()) : std::nullopt;
+    const MontageResult montage = write_montage(folder, manifest, still);
+    print_line(fmt::format("sweep: wrote {0}/sweep.mp4 ({1} frames, {2}x{3}, {4}x{5} tiles) and "
+                           "{0}/sweep.png in {6:.1f} s", folder.string(), montage.frames,
+                           montage.width, montage.height, montage.columns, montage.rows,
+                           montage.seconds));
     const sweep::SweepProgress p = sweep::progress_of(manifest, now_seconds());
     print_line(fmt::format("sweep: wrote {0}/sweep.csv and {0}/sweep.html: {1} done, {2} failed, "
                            "{3} not run", folder.string(), p.done, p.failed, p.pending + p.running));

@@ -20,6 +20,7 @@ struct SweepOptions {
   SweepBackend backend = SweepBackend::local;
   std::string slurm_args;              // more sbatch options, for both jobs
   bool dry_run = false;                // write the manifest and scripts, run nothing
+  std::optional<double> still;         // sweep.png's time, scene units (default: the last frame)
 };
 
 // `sphlab sweep`: checks every member's scene (exit 2 naming the member and key before anything
