@@ -1,9 +1,11 @@
 #include "render/overlay.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "common/constants.hpp"
 #include "render/colour_map.hpp"
@@ -132,6 +134,28 @@ class LineCanvas {
   std::vector<float> line_, edge_;
 };
 
+// The fractions [enter, leave] of the segment from -> to inside the rectangle (Liang-Barsky);
+// enter >= leave when it misses it.
+std::pair<double, double> clip_to(const ScreenPoint& from, const ScreenPoint& to, double left,
+                                  double right, double top, double bottom) {
+  double enter = 0, leave = 1;
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const std::array<std::pair<double, double>, 4> sides{
+      {{-dx, from.x - left}, {dx, right - from.x}, {-dy, from.y - top}, {dy, bottom - from.y}}};
+  for (const auto& [p, q] : sides) {
+    if (p == 0) {
+      if (q < 0) return {1, 0};
+      continue;
+    }
+    const double r = q / p;
+    if (p < 0)
+      enter = std::max(enter, r);
+    else
+      leave = std::min(leave, r);
+  }
+  return {enter, leave};
+}
+
 void draw_dashed_circle(Image& image, const DashedCircle& circle,
                         const CameraProjection& projection, const OverlayLayout& layout) {
   const double normal_length = length(circle.normal);
@@ -179,12 +203,22 @@ void draw_dashed_circle(Image& image, const DashedCircle& circle,
     const ScreenPoint& to = points[k];
     if (!from.visible || !to.visible) continue;
     const double length = std::hypot(to.x - from.x, to.y - from.y);
-    for (double done = 0; done < length;) {
+    // Walk only the part of the chord over the canvas: a circle far larger than the view (a
+    // Roche limit of a moon of almost no density) has chords millions of pixels long, and
+    // dashing all of them would take hours. The dash phase carries on over the rest.
+    const auto [enter, leave] = clip_to(from, to, x0 - reach, x1 + reach, y0 - reach, y1 + reach);
+    if (enter >= leave) {
+      arc += length;
+      continue;
+    }
+    arc += enter * length;
+    const double end = leave * length;
+    for (double done = enter * length; done < end;) {
       const double phase = arc - std::floor(arc / period) * period;
       const double next =
           *std::find_if(boundaries.begin(), boundaries.end(), [&](double b) { return b > phase; });
       // At least a micro-pixel, so rounding at a boundary cannot stall the walk.
-      const double step = std::min(length - done, std::max(next - phase, 1e-6));
+      const double step = std::min(end - done, std::max(next - phase, 1e-6));
       if (phase >= boundaries[0] && phase < boundaries[1]) {
         const double a = done / length, b = (done + step) / length;
         canvas.segment(from.x + a * (to.x - from.x), from.y + a * (to.y - from.y),
@@ -194,6 +228,7 @@ void draw_dashed_circle(Image& image, const DashedCircle& circle,
       done += step;
       arc += step;
     }
+    arc += length - end;
   }
   canvas.lay_over(image, circle.colour);
 }

@@ -210,6 +210,23 @@ TEST(Overlay, DashedCircleIsDrawnAtItsProjectedRadiusInAlternatingDashes) {
   EXPECT_FALSE(lit(image, 5, 5));
 }
 
+// A circle a million times the view (the Roche limit of a moon of almost no density): only the
+// arc across the picture is dashed. Dashing every chord of it, millions of pixels each, took
+// hours and hung a run at its end; with the TIMEOUT of the unit label this fails fast instead.
+TEST(Overlay, AHugeDashedCircleIsDashedOnlyWhereItCrossesThePicture) {
+  ParticleRenderer renderer(kWidth, kHeight);
+  const RenderSettings settings = overlay_settings();
+  FrameView frame;
+  const double radius = 1e6 * frame.camera.position[2];
+  // Centred so that its rim passes through the middle of the view.
+  frame.circles.push_back(DashedCircle{{radius, 0, 0}, radius, {0, 0, 1}, {1, 0.5f, 0}});
+  const Image image = renderer.draw(frame, settings);
+  int lit_column = 0;
+  for (int y = 0; y < kHeight; ++y) lit_column += image.pixel(kWidth / 2, y)[0] > 128 ? 1 : 0;
+  // The rim is a near-vertical line through the centre, dashed: about half of it lit.
+  EXPECT_NEAR(static_cast<double>(lit_column) / kHeight, 0.5, 0.15);
+}
+
 TEST(Overlay, MissingFontIsNamedInTheError) {
   ParticleRenderer renderer(kWidth, kHeight);
   RenderSettings settings = overlay_settings();
