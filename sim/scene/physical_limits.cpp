@@ -77,6 +77,19 @@ void check_physical_limits(const Scene& s) {
           "find no neighbours; raise h_max or check {}.radius",
           s.file.string(), smoothing.h_max / u.length, u.length_name, key, h0 / u.length,
           u.length_name, b.particles, b.radius / u.length, u.length_name, key));
+    // The steps the run will take, to an order of magnitude: the CFL step (thesis eq. 55, 56)
+    // C h / v with v = sqrt(G M / R), the speed that sound, infall and orbits reach in a
+    // self-gravitating body. A body squeezed small (a moon of radius 0.5 km) would step for
+    // months; refused here rather than found out after a day.
+    const double speed = std::sqrt(s.physics.gravity.G * b.mass / b.radius);
+    const double steps = (s.end_time - s.start_time) * speed / (s.physics.timestep.courant * h0);
+    if (s.physics.gravity.enabled && std::isfinite(steps) && steps > s.max_steps)
+      throw SceneError(fmt::format(
+          "{}: {}.radius = {:.6g} {} makes the body so dense that the run would need about "
+          "{:.1e} steps (time step ~ courant h / sqrt(G M / R) = {:.2e} s over time.end; "
+          "integrator.max_steps = {:.0e})",
+          s.file.string(), key, b.radius / u.length, u.length_name, steps,
+          s.physics.timestep.courant * h0 / speed, s.max_steps));
     if (smoothing.h_min > 0 && h0 < smoothing.h_min / 10)
       throw SceneError(fmt::format(
           "{}: physics.sph.h_min = {:.6g} {} is over ten times the smoothing length {} needs at "

@@ -18,6 +18,9 @@ inline constexpr double max_mass = 1e46;               // kg, ~1e16 M_sun
 inline constexpr double max_speed = 299792458.0;       // m/s: the code is Newtonian
 inline constexpr double max_duration = 1e19;           // s, ~300 Gyr
 inline constexpr double max_frames = 1e6;              // nine hours of video at 30 fps
+// Steps a run may be estimated to need: at the ~100 steps a second of a laptop at 1e4 particles,
+// about two weeks; a shipped scene needs a few thousand.
+inline constexpr double max_steps = 1e8;
 // Monaghan's alpha = 1, beta = 2 (thesis eq. 30); at a hundred times those the viscous time
 // step (eq. 55) is a hundredth of the sound-crossing one and the flow is all viscosity.
 inline constexpr double max_viscosity = 200;

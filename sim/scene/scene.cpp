@@ -300,6 +300,7 @@ void read_integrator(TableReader integrator, Scene& s) {
   p.timestep.velocity_limiter = integrator.boolean("velocity_limiter", true);
   p.timestep.timestep_limiter = integrator.boolean("timestep_limiter", true);
   s.max_energy_error = integrator.number("max_energy_error", 0.1, Range::positive());
+  s.max_steps = integrator.number("max_steps", limits::max_steps, {1, limits::max_steps});
   integrator.finish();
 }
 

@@ -122,6 +122,8 @@ struct Scene {
   // A checkpoint every this many minutes of wall time (and when the run is asked to stop by
   // SIGINT or SIGTERM); 0: only then.
   double checkpoint_minutes = 5;
+  // The most steps the run may be estimated to need before it starts (physical_limits.hpp).
+  double max_steps = 1e8;
   // Frame data (sim/io/frame_data): every frame's view, for `sphlab render` to film it again.
   bool frame_data = true;
 

@@ -84,6 +84,9 @@ std::vector<std::string> tiny_run(const fs::path& scene) {
   const double start = s.start_time / s.units.time, interval = s.output_interval / s.units.time;
   return {"resolution.particles=300", "resolution.width=64", "resolution.height=64",
           "render.preset=\"\"", "render.trail_frames=0", "output.frames=false",
+          // A value that squeezes a body (a moon of 0.5 km) is refused by the step estimate
+          // rather than run for minutes: a tiny run needs a few hundred steps.
+          "integrator.max_steps=2e4",
           "time.end=" + std::to_string(start + 2 * interval)};
 }
 

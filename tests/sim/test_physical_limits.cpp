@@ -49,10 +49,29 @@ TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
   }
 }
 
+// The run's steps are estimated up front (the CFL step at the speed sqrt(G M / R)): the Moon's
+// mass squeezed into 0.1 km needs ~1e9 steps over the scene's 9.6 h, beyond the default budget
+// of 1e8 (a 0.5 km moon in the robustness tests' tiny run stepped 400 times a second towards
+// 2.5e5). At 100 km it needs ~1e4, within the default and beyond a budget of 1e3.
+TEST(PhysicalLimits, RunsEstimatedToNeedTooManyStepsAreRefused) {
+  try {
+    load_scene(scenes / "roche.toml", {"bodies.moon.radius=0.1"});
+    ADD_FAILURE() << "a 0.5 km moon was accepted";
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("bodies.moon.radius"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("steps"), std::string::npos);
+  }
+  EXPECT_NO_THROW(load_scene(scenes / "roche.toml", {"bodies.moon.radius=100"}));
+  EXPECT_THROW(load_scene(scenes / "roche.toml", {"bodies.moon.radius=100", "integrator.max_steps=1e3"}),
+               SceneError);
+}
+
 TEST(PhysicalLimits, EveryShippedSceneIsWithinThem) {
   for (const auto& entry : std::filesystem::directory_iterator(scenes)) {
     if (entry.path().extension() != ".toml") continue;
     EXPECT_NO_THROW(load_scene(entry.path(), {})) << entry.path();
+    // And at the largest resolution a user may run them at on one machine.
+    EXPECT_NO_THROW(load_scene(entry.path(), {"resolution.particles=1000000"})) << entry.path();
   }
 }
 
