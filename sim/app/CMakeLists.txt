@@ -16,6 +16,7 @@ add_executable(sphlab
   stop_signals.cpp
   bench_command.cpp
   bench_gravity.cpp
+  bench_step.cpp
   bench_timesteps.cpp
   progress_display.cpp
   validate_command.cpp

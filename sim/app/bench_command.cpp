@@ -8,6 +8,7 @@
 
 #include "render/bench.hpp"
 #include "sim/app/bench_gravity.hpp"
+#include "sim/app/bench_step.hpp"
 #include "sim/app/bench_timesteps.hpp"
 
 namespace sphlab::app {
@@ -62,6 +63,7 @@ void add_bench_commands(CLI::App& app) {
   add_neighbour_bench(*bench);
   add_momentum_bench(*bench);
   add_timestep_bench(*bench);
+  add_step_bench(*bench);
 }
 
 }  // namespace sphlab::app

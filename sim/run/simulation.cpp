@@ -89,11 +89,13 @@ void Simulation::update_tree(bool everyone_active) {
   } else {
     tree_.refit(gas_.position);
   }
+  phases_.lap(Phase::tree);
 }
 
 void Simulation::find_neighbours() {
   tree::find_neighbours(tree_, gas_.position, gas_.smoothing_length, neighbours_,
                         active_.is_all() ? nullptr : &active_);
+  phases_.lap(Phase::neighbours);
 }
 
 int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_sweeps) {
@@ -138,13 +140,18 @@ void Simulation::compute_forces(bool adapt_smoothing) {
   const auto indices = active_.indices();
   if (hydro_on()) {
     if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing, active);
+    phases_.lap(Phase::smoothing);
     find_neighbours();
     if (active) refresh_inactive_neighbours();
+    phases_.lap(Phase::eos);
     hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, active);
+    phases_.lap(Phase::density);
     eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
                   indices);
+    phases_.lap(Phase::eos);
     hydro::compute_hydro_forces(config_.hydro.kernels.gradient, gas_, neighbours_, viscosity(),
                                 active);
+    phases_.lap(Phase::hydro_forces);
   } else {
     for (const std::uint32_t i : indices) {
       gas_.acceleration[i] = Vec3::Zero();
@@ -170,6 +177,7 @@ void Simulation::compute_forces(bool adapt_smoothing) {
       potential_energy_ = total - self_energy + pair_energy;
     }
   }
+  phases_.lap(Phase::gravity);
 
   if (config_.damping_time > 0) {
     const double rate = 1.0 / config_.damping_time;
@@ -260,22 +268,28 @@ double Simulation::step(double dt_cap) {
 }
 
 double Simulation::step_beeman(double dt_cap) {
+  phases_.start();
   const double dt = std::min(allowed_dt(), dt_cap);
   integrators::beeman_predict(gas_, points_, dt, dt_previous_);
   time_ += dt;
+  phases_.lap(Phase::integration);
   update_tree(true);
   active_.select_all(gas_.size());
   compute_forces(true);
   integrators::beeman_correct(gas_, points_, dt);
   last_active_ = gas_.size();
+  phases_.lap(Phase::integration);
   form_sinks_and_accrete();
+  phases_.lap(Phase::sinks);
   update_limits();
+  phases_.lap(Phase::integration);
   return dt;
 }
 
 // One sub-step (thesis §7.2.4, Figure 15): every particle drifts to the next tick at which some
 // step ends; those particles get new forces, their closing kick and new steps.
 double Simulation::step_leapfrog(double dt_cap) {
+  phases_.start();
   if (!in_cycle_) begin_cycle(dt_cap);
   const Tick next = next_tick();
   const double dt = static_cast<double>(next - now_) * tick_seconds_;
@@ -288,6 +302,7 @@ double Simulation::step_leapfrog(double dt_cap) {
 
   const bool everyone_active =
       std::all_of(gas_.step_end.begin(), gas_.step_end.end(), [&](Tick end) { return end == now_; });
+  phases_.lap(Phase::integration);
   update_tree(everyone_active);
   if (everyone_active)
     active_.select_all(gas_.size());
@@ -298,12 +313,15 @@ double Simulation::step_leapfrog(double dt_cap) {
     gas_.previous_internal_energy_rate[i] = gas_.internal_energy_rate[i];
   }
   for (auto& point : points_) point.previous_acceleration = point.acceleration;
+  phases_.lap(Phase::integration);
   compute_forces(true);
   integrators::close_kicks(gas_, active_, now_, tick_seconds_);
   integrators::close_point_kicks(points_, dt);
   last_active_ = active_.size();
   assign_steps();
+  phases_.lap(Phase::integration);
   form_sinks_and_accrete();
+  phases_.lap(Phase::sinks);
   return dt;
 }
 

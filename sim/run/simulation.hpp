@@ -6,6 +6,7 @@
 #include "sim/core/particles.hpp"
 #include "sim/run/config.hpp"
 #include "sim/run/diagnostics.hpp"
+#include "sim/run/phase_times.hpp"
 #include "sim/timestep/individual_step.hpp"
 #include "sim/timestep/time_bins.hpp"
 #include "sim/tree/neighbours.hpp"
@@ -76,6 +77,9 @@ class Simulation {
   double last_dt() const { return dt_previous_; }
   std::size_t accreted_particles() const { return accreted_particles_; }
   std::size_t sinks_formed() const { return sinks_formed_; }
+  // Wall seconds spent in each phase of step() since construction or reset_phase_times().
+  const PhaseTimes& phase_times() const { return phases_; }
+  void reset_phase_times() { phases_.reset(); }
   // What sink formation and accretion did to the totals, the largest change over all steps so
   // far: of total mass (relative to it) and of linear momentum (relative to sum m|v|), summing
   // the point masses and the gas they absorbed before and after each merge. Round-off only:
@@ -153,6 +157,7 @@ class Simulation {
   std::size_t accreted_particles_ = 0;
   std::size_t sinks_formed_ = 0;
   AccretionBalance accretion_balance_;
+  PhaseTimes phases_;
   timestep::Limits limits_;  // Beeman's global limits (eq. 55, 58, 59)
 
   // Leapfrog: the current cycle, from cycle_start_ for cycle_length_ seconds, at tick now_.

@@ -6,6 +6,7 @@ sphlab_test(test_app LABEL unit
     test_run_folder.cpp
     test_run_limits.cpp
     test_command_line.cpp
+    test_bench_step.cpp
   LIBS sphlab_run_support nlohmann_json::nlohmann_json)
 target_compile_definitions(test_app PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
