@@ -44,6 +44,8 @@ inline int lane_count(Mask k) noexcept {
 
 namespace portable {
 
+struct Index8;
+
 struct alignas(64) Double8 {
   double lane[8];
 
@@ -77,6 +79,8 @@ struct alignas(64) Double8 {
     for (int l = 0; l < 8; ++l)
       if ((k >> l) & 1) *p++ = lane[l];
   }
+  // base[index lane l] in the lanes of k (indices counted in doubles), zero elsewhere.
+  static Double8 gather(Mask k, const double* base, const Index8& index) noexcept;
 };
 
 template <class F>
@@ -110,6 +114,15 @@ inline Double8 operator-(const Double8& a, const Double8& b) noexcept {
 }
 inline Double8 operator*(const Double8& a, const Double8& b) noexcept {
   return per_lane(a, b, [](double x, double y) { return x * y; });
+}
+inline Double8 operator/(const Double8& a, const Double8& b) noexcept {
+  return per_lane(a, b, [](double x, double y) { return x / y; });
+}
+// Correctly rounded, as vsqrtpd is.
+inline Double8 sqrt(const Double8& a) noexcept {
+  Double8 r;
+  for (int l = 0; l < 8; ++l) r.lane[l] = std::sqrt(a.lane[l]);
+  return r;
 }
 // Like vmaxpd: b unless a > b (so b where either is NaN).
 inline Double8 max(const Double8& a, const Double8& b) noexcept {
@@ -206,10 +219,32 @@ struct alignas(32) Index8 {
     for (int l = 0; l < 8; ++l) r.lane[l] = first + std::uint32_t(l);
     return r;
   }
+  // p[l] in the lanes of k, zero elsewhere (memory outside k is not read).
+  static Index8 load(Mask k, const std::uint32_t* p) noexcept {
+    Index8 r;
+    for (int l = 0; l < 8; ++l) r.lane[l] = (k >> l) & 1 ? p[l] : 0u;
+    return r;
+  }
   void store(std::uint32_t* p) const noexcept {
     for (int l = 0; l < 8; ++l) p[l] = lane[l];
   }
 };
+// Each lane times f (modulo 2^32), e.g. an element index to a double offset in an array of Vec3.
+inline Index8 times(const Index8& a, std::uint32_t f) noexcept {
+  Index8 r;
+  for (int l = 0; l < 8; ++l) r.lane[l] = a.lane[l] * f;
+  return r;
+}
+inline Index8 plus(const Index8& a, std::uint32_t offset) noexcept {
+  Index8 r;
+  for (int l = 0; l < 8; ++l) r.lane[l] = a.lane[l] + offset;
+  return r;
+}
+inline Double8 Double8::gather(Mask k, const double* base, const Index8& index) noexcept {
+  Double8 r;
+  for (int l = 0; l < 8; ++l) r.lane[l] = (k >> l) & 1 ? base[index.lane[l]] : 0.0;
+  return r;
+}
 // The lanes of k moved to the front, in order; zeros behind them.
 inline Index8 compress(Mask k, const Index8& a) noexcept {
   Index8 r = Index8::broadcast(0);
@@ -229,6 +264,8 @@ inline Mask not_equal(const Index8& a, const Index8& b) noexcept {
 #if defined(SPHLAB_SIMD_HAVE_AVX512)
 namespace avx512 {
 
+struct Index8;
+
 struct Double8 {
   __m512d v;
 
@@ -239,6 +276,7 @@ struct Double8 {
   void store(double* p) const noexcept { _mm512_storeu_pd(p, v); }
   void store(Mask k, double* p) const noexcept { _mm512_mask_storeu_pd(p, k, v); }
   void compress_store(Mask k, double* p) const noexcept { _mm512_mask_compressstoreu_pd(p, k, v); }
+  static Double8 gather(Mask k, const double* base, const Index8& index) noexcept;
 };
 
 inline Double8 operator+(const Double8& a, const Double8& b) noexcept {
@@ -249,6 +287,13 @@ inline Double8 operator-(const Double8& a, const Double8& b) noexcept {
 }
 inline Double8 operator*(const Double8& a, const Double8& b) noexcept {
   return {_mm512_mul_pd(a.v, b.v)};
+}
+inline Double8 operator/(const Double8& a, const Double8& b) noexcept {
+  return {_mm512_div_pd(a.v, b.v)};
+}
+// (The masked form with every lane: GCC 12 warns about the unmasked one.)
+inline Double8 sqrt(const Double8& a) noexcept {
+  return {_mm512_maskz_sqrt_pd(all_lanes, a.v)};
 }
 // (The masked form with every lane: GCC 12 warns about the unmasked one.)
 inline Double8 max(const Double8& a, const Double8& b) noexcept {
@@ -343,10 +388,24 @@ struct Index8 {
     return {_mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(first)),
                              _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))};
   }
+  static Index8 load(Mask k, const std::uint32_t* p) noexcept {
+    return {_mm256_maskz_loadu_epi32(k, p)};
+  }
   void store(std::uint32_t* p) const noexcept {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
   }
 };
+inline Index8 times(const Index8& a, std::uint32_t f) noexcept {
+  return {_mm256_mullo_epi32(a.v, _mm256_set1_epi32(static_cast<int>(f)))};
+}
+inline Index8 plus(const Index8& a, std::uint32_t offset) noexcept {
+  return {_mm256_add_epi32(a.v, _mm256_set1_epi32(static_cast<int>(offset)))};
+}
+// The indices are unsigned and below 2^31 (particle counts are), so the instruction's signed
+// 32-bit offsets read them as they are.
+inline Double8 Double8::gather(Mask k, const double* base, const Index8& index) noexcept {
+  return {_mm512_mask_i32gather_pd(_mm512_setzero_pd(), k, index.v, base, 8)};
+}
 // Compressed in a register (and then stored whole), not to memory: the compress-to-memory form
 // is microcoded on AMD's cores.
 inline Index8 compress(Mask k, const Index8& a) noexcept {

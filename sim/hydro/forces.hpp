@@ -5,7 +5,9 @@
 #include "sim/core/active_set.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
+#include "sim/core/simd.hpp"
 #include "sim/kernels/kernel_choice.hpp"
+#include "sim/kernels/kernel_lanes.hpp"
 #include "sim/tree/neighbours.hpp"
 
 namespace sphlab::hydro {
@@ -70,9 +72,11 @@ inline PairSide side_of(const Particles& p, std::size_t i) {
 // Pressure and viscous accelerations, the heating rate, the velocity divergence and max |mu_ij|
 // for every particle, or every active one (gather: each particle sums over its own neighbour
 // list). Overwrites acceleration and internal_energy_rate; gravity is added afterwards.
+//
+// The reference form: pair_terms() one neighbour at a time.
 template <class GradientKernel = kernels::Spiky>
-void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
-                          const Viscosity& visc, const ActiveSet* active = nullptr) {
+void compute_hydro_forces_scalar(Particles& p, const tree::NeighbourLists& neighbours,
+                                 const Viscosity& visc, const ActiveSet* active = nullptr) {
   const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -92,6 +96,105 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
     p.internal_energy_rate[i] = energy_rate;
     p.velocity_divergence[i] = divergence / self.density;
     p.max_mu[i] = max_mu;
+  }
+}
+
+// What the vector loop needs of particle i, or of eight neighbours, one lane each.
+struct PairLanes {
+  simd::Double8 x, y, z, vx, vy, vz, smoothing_length, density, pressure, sound_speed;
+};
+
+// pair_terms() in eight lanes, with the same operations in the same order (kernel gradients
+// from kernels/kernel_lanes.hpp), so that each lane is the scalar form's to a few ulp: thesis
+// eq. (30)-(34) and (57) as written above pair_terms().
+struct PairTermLanes {
+  simd::Double8 ax, ay, az, energy_rate, divergence, mu;
+};
+template <class GradientKernel>
+inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j,
+                                                     const Viscosity& visc) {
+  using D = simd::Double8;
+  const D rx = i.x - j.x, ry = i.y - j.y, rz = i.z - j.z;
+  const D r2 = rx * rx + ry * ry + rz * rz;
+  const D h_ij = max(j.smoothing_length, i.smoothing_length);  // std::max(h_i, h_j)'s value
+  const D factor = kernels::Lanes<GradientKernel>::gradient_factor(r2, h_ij);
+  const D gx = rx * factor, gy = ry * factor, gz = rz * factor;
+  const D vx = i.vx - j.vx, vy = i.vy - j.vy, vz = i.vz - j.vz;
+  const D v_dot_r = vx * rx + vy * ry + vz * rz;
+  const D mu = zero_unless(less(v_dot_r, D::zero()),
+                                 h_ij * v_dot_r / (r2 + D::broadcast(visc.eta2) * h_ij * h_ij));
+  const D pi_ij = (D::broadcast(-visc.alpha) * mu * D::broadcast(0.5) * (i.sound_speed + j.sound_speed) +
+                   D::broadcast(visc.beta) * mu * mu) /
+                  (D::broadcast(0.5) * (i.density + j.density));
+  const D pressure_i = i.pressure / (i.density * i.density);
+  const D pressure_j = j.pressure / (j.density * j.density);
+  const D v_dot_grad = vx * gx + vy * gy + vz * gz;
+  const D minus_one = D::broadcast(-1.0);  // x -> -x exactly, as the scalar form's negation
+  const D minus_s = minus_one * (pressure_i + pressure_j + pi_ij);
+  return {minus_s * gx, minus_s * gy, minus_s * gz,
+          (pressure_i + D::broadcast(0.5) * pi_ij) * v_dot_grad, minus_one * v_dot_grad, mu};
+}
+
+// compute_hydro_forces_scalar eight neighbours at a time: each batch of i's list gathers the
+// neighbours' fields straight from the particle arrays (Morton order keeps them in few cache
+// lines) and evaluates pair_term_lanes. Each pair term is the scalar form's to a few ulp and
+// the sums add them in eight lane-wise partial sums, so the results differ from the scalar
+// loop's by round-off only (bounds in test_hydro_lanes). The pair terms stay antisymmetric as
+// the scalar ones are (r_ij, v_ij negate exactly; the rest is symmetric in i and j), so
+// momentum and energy are conserved to round-off as before.
+template <class GradientKernel = kernels::Spiky>
+void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
+                          const Viscosity& visc, const ActiveSet* active = nullptr) {
+  using D = simd::Double8;
+  using Index = simd::Index8;
+  const double* const position = p.position.data()->data();
+  const double* const velocity = p.velocity.data()->data();
+  const double* const h = p.smoothing_length.data();
+  const double* const rho = p.density.data();
+  const double* const pressure = p.pressure.data();
+  const double* const sound_speed = p.sound_speed.data();
+  const double* const mass = p.mass.data();
+  const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
+#pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::size_t i = particle_at(active, k);
+    const PairLanes self{D::broadcast(position[3 * i]),     D::broadcast(position[3 * i + 1]),
+                         D::broadcast(position[3 * i + 2]), D::broadcast(velocity[3 * i]),
+                         D::broadcast(velocity[3 * i + 1]), D::broadcast(velocity[3 * i + 2]),
+                         D::broadcast(h[i]),                D::broadcast(rho[i]),
+                         D::broadcast(pressure[i]),         D::broadcast(sound_speed[i])};
+    D ax = D::zero(), ay = D::zero(), az = D::zero();
+    D energy_rate = D::zero(), divergence = D::zero(), max_mu = D::zero();
+    const auto list = neighbours.of(i);
+    for (std::size_t b = 0; b < list.size(); b += 8) {
+      const simd::Mask valid = simd::first_lanes(list.size() - b);
+      const Index j = Index::load(valid, list.data() + b);
+      const Index j3 = times(j, 3);
+      const PairLanes other{D::gather(valid, position, j3),     D::gather(valid, position + 1, j3),
+                            D::gather(valid, position + 2, j3), D::gather(valid, velocity, j3),
+                            D::gather(valid, velocity + 1, j3), D::gather(valid, velocity + 2, j3),
+                            D::gather(valid, h, j),             D::gather(valid, rho, j),
+                            D::gather(valid, pressure, j),      D::gather(valid, sound_speed, j)};
+      const PairTermLanes t = pair_term_lanes<GradientKernel>(self, other, visc);
+      // Unused lanes hold 0/0 from their zero fields: masked out of every sum.
+      const D m_j = D::gather(valid, mass, j);
+      ax = ax + zero_unless(valid, m_j * t.ax);
+      ay = ay + zero_unless(valid, m_j * t.ay);
+      az = az + zero_unless(valid, m_j * t.az);
+      energy_rate = energy_rate + zero_unless(valid, m_j * t.energy_rate);
+      divergence = divergence + zero_unless(valid, m_j * t.divergence);
+      // |mu| = -mu: mu is zero or negative (approaching pairs only), eq. (31).
+      max_mu = max(zero_unless(valid, D::broadcast(-1.0) * t.mu), max_mu);
+    }
+    const auto [sum_x, sum_y, sum_z, sum_energy] = reduce_add4(ax, ay, az, energy_rate);
+    p.acceleration[i] = Vec3(sum_x, sum_y, sum_z);
+    p.internal_energy_rate[i] = sum_energy;
+    p.velocity_divergence[i] = reduce_add(divergence) / rho[i];
+    alignas(64) double lanes[8];
+    max_mu.store(lanes);
+    double largest = 0;
+    for (const double m : lanes) largest = std::max(largest, m);
+    p.max_mu[i] = largest;
   }
 }
 

@@ -15,6 +15,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_physical_limits.cpp
     test_gravity.cpp
     test_simd.cpp
+    test_hydro_lanes.cpp
     test_initial_conditions.cpp
     test_scene.cpp
   LIBS sphlab_sim GSL::gsl)
@@ -38,10 +39,10 @@ sphlab_test(test_frame_view LABEL unit
   SOURCES test_frame_view.cpp
   LIBS sphlab_frame_views)
 
-# The gravity and neighbour tests once more, against the portable lanes (sim/CMakeLists.txt),
+# The gravity, neighbour and hydro-lane tests once more, against the portable lanes (sim/CMakeLists.txt),
 # named portable/<test> so that ctest and its reports tell them from test_sim_unit's.
 if(TARGET sphlab_lanes_portable)
-  add_executable(test_sim_portable test_gravity.cpp test_neighbours.cpp)
+  add_executable(test_sim_portable test_gravity.cpp test_neighbours.cpp test_hydro_lanes.cpp)
   target_link_libraries(test_sim_portable PRIVATE sphlab_lanes_portable GTest::gtest_main)
   gtest_discover_tests(test_sim_portable TEST_PREFIX portable/
     PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

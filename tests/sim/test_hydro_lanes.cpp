@@ -1,0 +1,158 @@
+// The vector gather loops of sim/hydro (eight neighbours per lane set) against the scalar
+// reference loops they replace: the same sums up to summation round-off, for every kernel, on
+// all particles and on an active subset. Built twice: in test_sim_unit with the lanes the
+// machine has, in test_sim_portable with the portable lanes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "random_sets.hpp"
+#include "sim/hydro/density.hpp"
+#include "sim/hydro/forces.hpp"
+#include "sim/tree/neighbours.hpp"
+#include "sim/tree/octree.hpp"
+
+namespace sphlab {
+namespace {
+
+// A clustered cloud with h spread over a factor 3 (many pairs where h_ij = h_j > h_i), moving
+// at random (approaching and receding pairs, so both branches of mu), pressures and sound
+// speeds of a polytrope from the density.
+struct Cloud {
+  Particles p;
+  tree::NeighbourLists lists;
+};
+
+Cloud cloud(std::size_t n, std::uint64_t seed) {
+  Cloud s{testing::random_cloud(n, seed, true, 3.0, 0.06), {}};
+  std::mt19937_64 random(seed + 7);
+  std::normal_distribution<double> gaussian(0, 0.3);
+  for (auto& v : s.p.velocity) v = Vec3(gaussian(random), gaussian(random), gaussian(random));
+  tree::Octree tree;
+  s.p.permute(tree.build(s.p.position));
+  tree::find_neighbours(tree, s.p.position, s.p.smoothing_length, s.lists);
+  return s;
+}
+
+void set_pressure(Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.pressure[i] = 0.4 * p.density[i] * p.density[i];  // K rho^2
+    p.sound_speed[i] = std::sqrt(0.8 * p.density[i]);
+  }
+}
+
+// Summation round-off: each lane adds ~N/8 terms and the lanes are then added, against one
+// running sum; both are within ~N eps of the exact sum of |terms|. N here is ~60, so 1e-13 of
+// the sum of magnitudes bounds it with a margin of ten.
+constexpr double round_off = 1e-13;
+// One pair's terms: the same operations in the same order, but the compiler may fuse a multiply
+// and an add (GCC contracts by default) in one form and not the other, a few ulp each time over
+// some twenty operations.
+constexpr double pair_round_off = 1e-14;
+
+template <class Kernel>
+void expect_same_density(std::size_t n, std::uint64_t seed) {
+  const Cloud c = cloud(n, seed);
+  Particles scalar = c.p, lanes = c.p;
+  hydro::compute_density_scalar<Kernel>(scalar, c.lists);
+  hydro::compute_density<Kernel>(lanes, c.lists);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Every term is positive (or zero): the density itself is the sum of magnitudes.
+    ASSERT_NEAR(lanes.density[i], scalar.density[i], round_off * scalar.density[i])
+        << Kernel::name << " particle " << i;
+    ASSERT_EQ(lanes.neighbour_count[i], scalar.neighbour_count[i]) << i;
+  }
+}
+
+TEST(HydroLanes, DensityEqualsTheScalarSumToRoundOff) {
+  expect_same_density<kernels::Poly6>(3000, 1);
+  expect_same_density<kernels::Spiky>(3000, 2);
+  expect_same_density<kernels::CubicSpline>(3000, 3);
+}
+
+// The scale of each sum: sum_j m_j |term_j|, from the scalar pair terms.
+template <class Kernel>
+void expect_same_forces(std::size_t n, std::uint64_t seed, const ActiveSet* active) {
+  Cloud c = cloud(n, seed);
+  hydro::compute_density_scalar<kernels::Poly6>(c.p, c.lists);
+  set_pressure(c.p);
+  Particles scalar = c.p, lanes = c.p;
+  const hydro::Viscosity visc;
+  hydro::compute_hydro_forces_scalar<Kernel>(scalar, c.lists, visc, active);
+  hydro::compute_hydro_forces<Kernel>(lanes, c.lists, visc, active);
+  const Particles& p = scalar;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (active && !active->contains(i)) continue;
+    ++checked;
+    double acceleration_scale = 0, energy_scale = 0, divergence_scale = 0;
+    for (const std::uint32_t j : c.lists.of(i)) {
+      const hydro::PairTerms t =
+          hydro::pair_terms<Kernel>(hydro::side_of(p, i), hydro::side_of(p, j), visc);
+      acceleration_scale += p.mass[j] * t.acceleration.norm();
+      energy_scale += p.mass[j] * std::abs(t.energy_rate);
+      divergence_scale += p.mass[j] * std::abs(t.divergence);
+    }
+    ASSERT_LE((lanes.acceleration[i] - p.acceleration[i]).norm(), round_off * acceleration_scale)
+        << Kernel::name << " particle " << i;
+    ASSERT_LE(std::abs(lanes.internal_energy_rate[i] - p.internal_energy_rate[i]),
+              round_off * energy_scale) << i;
+    ASSERT_LE(std::abs(lanes.velocity_divergence[i] - p.velocity_divergence[i]),
+              round_off * divergence_scale / p.density[i]) << i;
+    // A maximum adds no round-off: only the pair's own few ulp (see the test below).
+    ASSERT_NEAR(lanes.max_mu[i], p.max_mu[i], pair_round_off * p.max_mu[i]) << i;
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+TEST(HydroLanes, ForcesEqualTheScalarSumsToRoundOff) {
+  expect_same_forces<kernels::Spiky>(3000, 4, nullptr);
+  expect_same_forces<kernels::Poly6>(3000, 5, nullptr);
+  expect_same_forces<kernels::CubicSpline>(3000, 6, nullptr);
+}
+
+TEST(HydroLanes, ForcesOnAnActiveSubsetEqualTheScalarSums) {
+  ActiveSet active;
+  active.select(3000, [](std::size_t i) { return i % 7 == 3; });
+  expect_same_forces<kernels::Spiky>(3000, 8, &active);
+}
+
+// One pair's terms, lane by lane, are the scalar form's to a few ulp: the loops differ
+// otherwise only in the order of their sums.
+TEST(HydroLanes, EachPairTermIsTheScalarTermToAFewUlp) {
+  Cloud s = cloud(2000, 9);
+  hydro::compute_density_scalar<kernels::Poly6>(s.p, s.lists);
+  set_pressure(s.p);
+  const hydro::Viscosity visc;
+  const Particles& p = s.p;
+  using D = simd::Double8;
+  auto lane_of = [](std::size_t i, const Particles& q) {
+    return hydro::PairLanes{D::broadcast(q.position[i].x()), D::broadcast(q.position[i].y()),
+                            D::broadcast(q.position[i].z()), D::broadcast(q.velocity[i].x()),
+                            D::broadcast(q.velocity[i].y()), D::broadcast(q.velocity[i].z()),
+                            D::broadcast(q.smoothing_length[i]), D::broadcast(q.density[i]),
+                            D::broadcast(q.pressure[i]), D::broadcast(q.sound_speed[i])};
+  };
+  int compared = 0;
+  for (std::size_t i = 0; i < p.size(); i += 97)
+    for (const std::uint32_t j : s.lists.of(i)) {
+      const hydro::PairTerms t =
+          hydro::pair_terms<kernels::Spiky>(hydro::side_of(p, i), hydro::side_of(p, j), visc);
+      const hydro::PairTermLanes l =
+          hydro::pair_term_lanes<kernels::Spiky>(lane_of(i, p), lane_of(j, p), visc);
+      alignas(64) double ax[8], energy[8], mu[8];
+      l.ax.store(ax);
+      l.energy_rate.store(energy);
+      l.mu.store(mu);
+      ASSERT_NEAR(ax[0], t.acceleration.x(), pair_round_off * t.acceleration.norm()) << i << " " << j;
+      ASSERT_NEAR(energy[0], t.energy_rate, pair_round_off * std::abs(t.energy_rate)) << i << " " << j;
+      ASSERT_NEAR(mu[0], t.mu, pair_round_off * std::abs(t.mu)) << i << " " << j;
+      ++compared;
+    }
+  EXPECT_GT(compared, 100);
+}
+
+}  // namespace
+}  // namespace sphlab
