@@ -48,9 +48,34 @@ void set_pressure(Particles& p) {
 // the sum of magnitudes bounds it with a margin of ten.
 constexpr double round_off = 1e-13;
 // One pair's terms: the same operations in the same order, but the compiler may fuse a multiply
-// and an add (GCC contracts by default) in one form and not the other, a few ulp each time over
-// some twenty operations.
+// and an add (GCC contracts by default) in one form and not the other, a few ulp of the
+// magnitudes involved each time over some twenty operations. v_ij . r_ij and v_ij . grad W
+// cancel, so the bound is relative to their terms' magnitudes (PairScales), not to the result;
+// and the kernels' h - r cancels near the edge of the support, which multiplies a difference in
+// r by h / (h - r) (PairScales::edge).
 constexpr double pair_round_off = 1e-14;
+
+// What a pair's mu and heating are made of, in magnitude: mu with |v_ij| |r_ij| for v_ij . r_ij,
+// the heating with |v_ij| |grad W| and that mu.
+struct PairScales {
+  double mu = 0, energy_rate = 0, edge = 1;
+};
+template <class Kernel>
+PairScales pair_scales(const Particles& p, std::size_t i, std::size_t j, const hydro::Viscosity& visc) {
+  const Vec3 r = p.position[i] - p.position[j];
+  const double r2 = r.squaredNorm();
+  const double v = (p.velocity[i] - p.velocity[j]).norm();
+  const double h = std::max(p.smoothing_length[i], p.smoothing_length[j]);
+  const double grad = std::abs(Kernel::gradient_factor(r2, h)) * r.norm();
+  PairScales s;
+  s.mu = h * v * r.norm() / (r2 + visc.eta2 * h * h);
+  const double pi = (visc.alpha * s.mu * 0.5 * (p.sound_speed[i] + p.sound_speed[j]) +
+                     visc.beta * s.mu * s.mu) /
+                    (0.5 * (p.density[i] + p.density[j]));
+  s.energy_rate = (p.pressure[i] / (p.density[i] * p.density[i]) + 0.5 * pi) * v * grad;
+  s.edge = 1 + h / std::max(h - r.norm(), 1e-300);
+  return s;
+}
 
 template <class Kernel>
 void expect_same_density(std::size_t n, std::uint64_t seed) {
@@ -87,13 +112,16 @@ void expect_same_forces(std::size_t n, std::uint64_t seed, const ActiveSet* acti
   for (std::size_t i = 0; i < n; ++i) {
     if (active && !active->contains(i)) continue;
     ++checked;
-    double acceleration_scale = 0, energy_scale = 0, divergence_scale = 0;
+    double acceleration_scale = 0, energy_scale = 0, divergence_scale = 0, mu_scale = 0;
     for (const std::uint32_t j : c.lists.of(i)) {
       const hydro::PairTerms t =
           hydro::pair_terms<Kernel>(hydro::side_of(p, i), hydro::side_of(p, j), visc);
+      const PairScales scales = pair_scales<Kernel>(p, i, j, visc);
       acceleration_scale += p.mass[j] * t.acceleration.norm();
-      energy_scale += p.mass[j] * std::abs(t.energy_rate);
-      divergence_scale += p.mass[j] * std::abs(t.divergence);
+      energy_scale += p.mass[j] * scales.energy_rate;
+      divergence_scale += p.mass[j] * scales.energy_rate / std::max(
+          p.pressure[i] / (p.density[i] * p.density[i]), 1e-300);  // |v| |grad W| at least
+      mu_scale = std::max(mu_scale, scales.mu);
     }
     ASSERT_LE((lanes.acceleration[i] - p.acceleration[i]).norm(), round_off * acceleration_scale)
         << Kernel::name << " particle " << i;
@@ -102,7 +130,7 @@ void expect_same_forces(std::size_t n, std::uint64_t seed, const ActiveSet* acti
     ASSERT_LE(std::abs(lanes.velocity_divergence[i] - p.velocity_divergence[i]),
               round_off * divergence_scale / p.density[i]) << i;
     // A maximum adds no round-off: only the pair's own few ulp (see the test below).
-    ASSERT_NEAR(lanes.max_mu[i], p.max_mu[i], pair_round_off * p.max_mu[i]) << i;
+    ASSERT_NEAR(lanes.max_mu[i], p.max_mu[i], pair_round_off * mu_scale) << i;
   }
   EXPECT_GT(checked, 0u);
 }
@@ -146,9 +174,12 @@ TEST(HydroLanes, EachPairTermIsTheScalarTermToAFewUlp) {
       l.ax.store(ax);
       l.energy_rate.store(energy);
       l.mu.store(mu);
-      ASSERT_NEAR(ax[0], t.acceleration.x(), pair_round_off * t.acceleration.norm()) << i << " " << j;
-      ASSERT_NEAR(energy[0], t.energy_rate, pair_round_off * std::abs(t.energy_rate)) << i << " " << j;
-      ASSERT_NEAR(mu[0], t.mu, pair_round_off * std::abs(t.mu)) << i << " " << j;
+      const PairScales scales = pair_scales<kernels::Spiky>(p, i, j, visc);
+      ASSERT_NEAR(ax[0], t.acceleration.x(), pair_round_off * scales.edge * t.acceleration.norm())
+          << i << " " << j;
+      ASSERT_NEAR(energy[0], t.energy_rate, pair_round_off * scales.edge * scales.energy_rate)
+          << i << " " << j;
+      ASSERT_NEAR(mu[0], t.mu, pair_round_off * scales.mu) << i << " " << j;
       ++compared;
     }
   EXPECT_GT(compared, 100);

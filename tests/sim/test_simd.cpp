@@ -19,12 +19,12 @@ namespace {
 // Everything each lane operation gives for one set of inputs, as plain numbers.
 struct Outcome {
   std::array<double, 8> loaded{}, sum{}, difference{}, product{}, maximum{}, fused{}, fused_neg{},
-      fused_sub{}, masked_fused{}, selected{}, zeroed{};
+      fused_sub{}, masked_fused{}, selected{}, zeroed{}, quotient{}, root{}, gathered{};
   std::array<double, 12> stored{}, compressed{};
   std::array<double, 4> reduced4{};
   double reduced = 0;
   Mask lt = 0, le = 0, gt = 0, unequal = 0;
-  std::array<std::uint32_t, 8> sequence{}, compressed_index{};
+  std::array<std::uint32_t, 8> sequence{}, compressed_index{}, index_loaded{}, index_scaled{};
 };
 
 template <class D, class I>
@@ -55,6 +55,13 @@ Outcome apply_all(const double* a, const double* b, const double* c, Mask k) {
   index.store(o.sequence.data());
   compress(k, index).store(o.compressed_index.data());
   o.unequal = not_equal(index, I::broadcast(43));
+  (x / y).store(o.quotient.data());
+  sqrt(max(x, D::zero() - x)).store(o.root.data());  // of |x|
+  const std::uint32_t permutation[8] = {3, 0, 7, 1, 6, 2, 5, 4};
+  const I loaded = I::load(k, permutation);
+  loaded.store(o.index_loaded.data());
+  plus(times(loaded, 3), 1).store(o.index_scaled.data());
+  D::gather(k, a, I::load(all_lanes, permutation)).store(o.gathered.data());
   return o;
 }
 
@@ -98,6 +105,12 @@ TEST(Simd, PortableLanesDoWhatTheySay) {
       EXPECT_EQ(bool((o.le >> l) & 1), on && in.a[l] <= in.b[l]);
       EXPECT_EQ(bool((o.gt >> l) & 1), in.a[l] > in.b[l]);
       EXPECT_EQ(o.sequence[l], 40u + l);
+      EXPECT_EQ(o.quotient[l], in.a[l] / in.b[l]);
+      EXPECT_EQ(o.root[l], std::sqrt(std::abs(in.a[l])));
+      const std::uint32_t permutation[8] = {3, 0, 7, 1, 6, 2, 5, 4};
+      EXPECT_EQ(o.index_loaded[l], on ? permutation[l] : 0u);
+      EXPECT_EQ(o.index_scaled[l], (on ? permutation[l] : 0u) * 3 + 1);
+      EXPECT_EQ(o.gathered[l], on ? in.a[permutation[l]] : 0.0);
       if (on) {
         EXPECT_EQ(o.compressed[2 + kept], in.a[l]);
         EXPECT_EQ(o.compressed_index[kept], 40u + l);
@@ -145,6 +158,11 @@ TEST(Simd, BothImplementationsGiveTheSameBits) {
                 same(p.stored, v.stored) && same(p.compressed, v.compressed))
         << trial;
     EXPECT_TRUE(same(p.reduced, v.reduced) && same(p.reduced4, v.reduced4)) << trial;
+    EXPECT_TRUE(same(p.quotient, v.quotient) && same(p.root, v.root) &&
+                same(p.gathered, v.gathered))
+        << trial;
+    EXPECT_TRUE(same(p.index_loaded, v.index_loaded) && same(p.index_scaled, v.index_scaled))
+        << trial;
     EXPECT_EQ(p.lt, v.lt);
     EXPECT_EQ(p.le, v.le);
     EXPECT_EQ(p.gt, v.gt);
