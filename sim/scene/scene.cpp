@@ -376,7 +376,9 @@ CameraSpec read_camera(TableReader camera, const Scene& s) {
   c.zoom_times = camera.numbers("zoom_times", Range::non_negative());
   c.zoom_distances = camera.numbers("zoom_distances", Range::positive());
   if (c.zoom_times.size() != c.zoom_distances.size())
-    camera.fail("zoom_distances", "expected as many values as zoom_times");
+    camera.fail("zoom_distances",
+                fmt::format("expected as many values as camera.zoom_times, got {} for its {}",
+                            c.zoom_distances.size(), c.zoom_times.size()));
   for (std::size_t k = 1; k < c.zoom_times.size(); ++k)
     if (c.zoom_times[k] <= c.zoom_times[k - 1])
       camera.fail("zoom_times", "expected increasing times");
