@@ -40,3 +40,13 @@ target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support sphlab_sweep)
 set_target_properties(sphlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Mesa is not built with the sanitizers: the program, which the tests run under them too, carries
+# the test binaries' suppressions for it (tests/render/*.supp).
+if(SPHLAB_SANITIZE)
+  file(READ ${PROJECT_SOURCE_DIR}/tests/render/tsan.supp SPHLAB_TSAN_SUPPRESSIONS)
+  file(READ ${PROJECT_SOURCE_DIR}/tests/render/lsan.supp SPHLAB_LSAN_SUPPRESSIONS)
+  configure_file(${PROJECT_SOURCE_DIR}/tests/render/sanitizer_suppressions.cpp.in
+                 sanitizer_suppressions.cpp @ONLY)
+  target_sources(sphlab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_suppressions.cpp)
+endif()

@@ -15,7 +15,9 @@ namespace sphlab::app {
 // masses as discs, the Roche limit as a dashed circle, and the camera of that moment.
 class FrameViews {
  public:
+  // Keeps a reference to `scene`, which must outlive it (a temporary is refused).
   explicit FrameViews(const Scene& scene);
+  explicit FrameViews(const Scene&& scene) = delete;
 
   // The render settings for the whole movie; colour ranges not given in the scene are taken
   // from this first state and then held, so colours compare between frames.

@@ -76,7 +76,8 @@ TEST(FrameViews, ColourMaxInMetresPerSecondPutsThatSpeedAtTheTopOfTheScale) {
 TEST(FrameViews, AutomaticSpeedRangeIsInMetresPerSecond) {
   // Twice the fastest speed at the start, so gas that speeds up stays on the scale.
   const Simulation sim = three_particles();
-  FrameViews views(cloud_scene(ColourBy::speed));
+  const Scene scene = cloud_scene(ColourBy::speed);
+  FrameViews views(scene);
   const render::RenderSettings settings = views.settings(sim);
   EXPECT_EQ(settings.colour.min, 0);
   EXPECT_EQ(settings.colour.max, 600);
