@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -20,6 +22,13 @@
 #include "sim/app/validate_command.hpp"
 
 namespace {
+
+// `--set KEY=VALUE`, repeatable: the scene overrides every command that reads a scene takes.
+void add_overrides(CLI::App* command, std::vector<std::string>& overrides, const std::string& help) {
+  command->add_option("--set", overrides, help)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
 
 // OpenMP threads that spin while they wait for each other take the cores from a laptop's or a
 // shared machine's other jobs, and stall a whole step when one of them is descheduled. Threads
@@ -67,10 +76,8 @@ int main(int argc, char** argv) {
       ->check(folder_name);
   run->add_option("--out", run_options.out, "Output folder (default: output/<scene name>/)")
       ->check(folder_name);
-  run->add_option("--set", run_options.overrides,
-                  "Override a scene key by its dotted path, e.g. --set resolution.particles=1500")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_overrides(run, run_options.overrides,
+                "Override a scene key by its dotted path, e.g. --set resolution.particles=1500");
   run->add_flag("--frames", run_options.frames, "Also write every frame as PNG to DIR/frames/");
   sphlab::app::RunOptions resume_options;
   CLI::App* resume = app.add_subcommand(
@@ -78,10 +85,8 @@ int main(int argc, char** argv) {
   resume->add_option("folder", resume_options.resume, "The run's output folder")
       ->required()
       ->check(folder_name);
-  resume->add_option("--set", resume_options.overrides,
-                     "Override a scene key (only output.checkpoint_minutes may differ)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_overrides(resume, resume_options.overrides,
+                "Override a scene key (only output.checkpoint_minutes may differ)");
   sphlab::app::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand(
       "validate", "Run the validation cases; write DIR/report.html, report.json and junit.xml");
@@ -110,11 +115,9 @@ int main(int argc, char** argv) {
       "render", "Film a run again from its frame data (DIR/frame_data/), without simulating");
   render->add_option("run", render_options.run, "The run's folder, e.g. output/giant_impact")
       ->required();
-  render->add_option("--set", render_options.overrides,
-                     "Override a presentation key (render.*, camera.*, resolution.width, "
-                     "resolution.height, output.fps, output.frames, title)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_overrides(render, render_options.overrides,
+                "Override a presentation key (render.*, camera.*, resolution.width, "
+                     "resolution.height, output.fps, output.frames, title)");
   CLI::Option* render_out =
       render->add_option("--out", render_options.out, "Output folder (default: DIR/rerender/)")
           ->check(folder_name);
@@ -137,9 +140,8 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sweep->add_flag("--zip", sweep_options.zip,
                   "Pair the --vary lists value by value instead of taking every combination");
-  sweep->add_option("--set", sweep_options.overrides, "Override a scene key for every member")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_overrides(sweep, sweep_options.overrides,
+                "Override a scene key for every member");
   sweep->add_option("--out", sweep_options.out, "Sweep folder (default: output/sweep_<scene>/)")
       ->check(folder_name);
   sweep->add_option("--jobs", sweep_options.jobs,

@@ -37,8 +37,8 @@ using testing::ScratchFolder;
 
 const fs::path collapse_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "collapse.toml";
 
-// A small star-forming collapse: block steps, sinks forming and accreting, fmm gravity; about
-// five seconds on two threads, a checkpoint every 0.3 s of wall time.
+// A small star-forming collapse: block steps, sinks forming and accreting, fmm gravity; a
+// checkpoint every 0.3 s of wall time, so that several fall within the run.
 std::vector<std::string> collapse_run(const fs::path& out, const std::string& integrator) {
   return {"run", collapse_scene.string(), "--threads", "2", "--out", out.string(),
           "--set", "resolution.particles=2000", "--set", "resolution.width=64",

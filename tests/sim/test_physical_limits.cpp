@@ -51,8 +51,7 @@ TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
 
 // The run's steps are estimated up front (the CFL step at the speed sqrt(G M / R)): the Moon's
 // mass squeezed into 0.1 km needs ~1e9 steps over the scene's 9.6 h, beyond the default budget
-// of 1e8 (a 0.5 km moon in the robustness tests' tiny run stepped 400 times a second towards
-// 2.5e5). At 100 km it needs ~1e4, within the default and beyond a budget of 1e3.
+// of 1e8. At 100 km it needs ~1e4, within the default and beyond a budget of 1e3.
 TEST(PhysicalLimits, RunsEstimatedToNeedTooManyStepsAreRefused) {
   try {
     load_scene(scenes / "roche.toml", {"bodies.moon.radius=0.1"});
