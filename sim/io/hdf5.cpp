@@ -60,7 +60,14 @@ Writer::Writer(const std::filesystem::path& file) : path_(file) {
   group_properties_ = Handle(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   if (!group_properties_.valid() || H5Pset_obj_track_times(group_properties_.get(), 0) < 0)
     fail("could not set up group creation properties");
-  file_ = Handle(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, file_properties.get(), H5P_DEFAULT),
+  // The 1.8 file format, which every HDF5 reader since 2008 opens, is the earliest that can
+  // move attributes larger than an object header's 64 KiB (a long scene text) to dense storage.
+  Handle access_properties(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!access_properties.valid() ||
+      H5Pset_libver_bounds(access_properties.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0)
+    fail("could not set up the file's access properties");
+  file_ = Handle(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, file_properties.get(),
+                           access_properties.get()),
                  H5Fclose);
   if (!file_.valid()) fail("could not create the file");
 }

@@ -87,6 +87,20 @@ TEST(Snapshot, ReadsBackExactlyWhatWasWritten) {
   }
 }
 
+// HDF5 keeps small attributes in the object header, which holds at most 64 KiB; the scene text
+// and its title have no such bound and must survive whole.
+TEST(Snapshot, KeepsSceneTextsLongerThanAnObjectHeader) {
+  ScratchFolder folder;
+  Snapshot s = example_snapshot();
+  s.run_name = std::string(200'000, 't');
+  s.scene_toml = fmt::format("title = \"{}\"\n[time]\nend = 1\n", s.run_name);
+  const fs::path file = folder / "snapshot_0000.hdf5";
+  write_snapshot(file, s);
+  const Snapshot r = read_snapshot(file);
+  EXPECT_EQ(r.run_name, s.run_name);
+  EXPECT_EQ(r.scene_toml, s.scene_toml);
+}
+
 TEST(Snapshot, HoldsTheSimulationStateInsideItsBox) {
   Simulation sim = small_simulation(300, false);
   sim.step(1e9);
