@@ -82,12 +82,17 @@ double escaping_mass(const State& state) {
   if (!(total > 0)) return 0;
   const Vec3 v_cm = momentum / total;
   const double eps2 = state.softening * state.softening;
-  double escaping = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : escaping)
+  // Each particle's verdict on the threads, the masses added in particle order, so that the
+  // outcome does not depend on which thread finished first.
+  std::vector<char> unbound(state.position.size(), 0);
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < state.position.size(); ++i) {
     const double kinetic = 0.5 * (state.velocity[i] - v_cm).squaredNorm();
-    if (kinetic + potential_at(x[i], x, m, i, eps2, state.G) > 0) escaping += state.mass[i];
+    unbound[i] = kinetic + potential_at(x[i], x, m, i, eps2, state.G) > 0;
   }
+  double escaping = 0;
+  for (std::size_t i = 0; i < unbound.size(); ++i)
+    if (unbound[i]) escaping += state.mass[i];
   return escaping;
 }
 

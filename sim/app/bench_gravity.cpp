@@ -241,7 +241,10 @@ void run_momentum_bench(const MomentumBenchOptions& o) {
       {"direct", gravity::DirectSettings{}},
       {"barnes-hut", gravity::BarnesHutSettings{0.5, false}},
       {"fmm", gravity::FmmSettings{}}};
-  for (const auto& [name, method] : methods) {
+  // Not a structured binding: the lambda below captures the name, which clang before 16 refuses.
+  for (const auto& entry : methods) {
+    const std::string& name = entry.first;
+    const gravity::Method& method = entry.second;
     PhysicsConfig physics;
     physics.hydro.enabled = false;
     physics.gravity.G = 1.0;

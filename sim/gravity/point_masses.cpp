@@ -15,21 +15,21 @@ double point_mass_gravity(Particles& gas, std::vector<PointMass>& points, double
     const double eps2 = eps * eps;
     const Vec3 xp = point.position;
     const double mp = point.mass;
-    double fx = 0, fy = 0, fz = 0;  // the gas's pull on the point, per unit point mass
-#pragma omp parallel for schedule(static) reduction(+ : fx, fy, fz) if (n > parallel_threshold)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const Vec3 d = xp - gas.position[i];
-      const PlummerPair k = plummer(d.squaredNorm(), eps2);
-      if (!active || active->contains(i)) {
-        gas.acceleration[i] += G * mp * k.inverse_cube * d;
-        gas.potential[i] -= G * mp * k.inverse_distance;
-      }
-      const Vec3 pull = -G * gas.mass[i] * k.inverse_cube * d;
-      fx += pull.x();
-      fy += pull.y();
-      fz += pull.z();
-    }
-    if (!point.fixed) point.acceleration += Vec3(fx, fy, fz);
+    // The gas's pull on the point, per unit point mass, summed in an order the thread count
+    // fixes (an OpenMP reduction would make runs on three or more threads differ).
+    const Vec3 pull = ordered_sum(
+        n, Vec3::Zero().eval(),
+        [&](std::ptrdiff_t i) -> Vec3 {
+          const Vec3 d = xp - gas.position[i];
+          const PlummerPair k = plummer(d.squaredNorm(), eps2);
+          if (!active || active->contains(i)) {
+            gas.acceleration[i] += G * mp * k.inverse_cube * d;
+            gas.potential[i] -= G * mp * k.inverse_distance;
+          }
+          return -G * gas.mass[i] * k.inverse_cube * d;
+        },
+        n > parallel_threshold);
+    if (!point.fixed) point.acceleration += pull;
   }
   double pair_energy = 0;
   for (std::size_t a = 0; a < points.size(); ++a)

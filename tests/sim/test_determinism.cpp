@@ -31,11 +31,12 @@ std::string without_wall_times(const std::string& log) {
   return out;
 }
 
-fs::path run_collapse(const fs::path& folder, const fs::path& cache) {
+fs::path run_collapse(const fs::path& folder, const fs::path& cache, int threads) {
   const fs::path scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "collapse.toml";
   const std::string command = "SPHLAB_CACHE='" + cache.string() + "' " + SPHLAB_BINARY +
                               " run '" + scene.string() +
-                              "' --threads 2 --set resolution.particles=3000 "
+                              "' --threads " + std::to_string(threads) +
+                              " --set resolution.particles=3000 "
                               "--set resolution.width=320 --set resolution.height=180 --out '" +
                               folder.string() + "' > '" + folder.string() + ".out' 2>&1";
   const int status = std::system(command.c_str());
@@ -43,12 +44,18 @@ fs::path run_collapse(const fs::path& folder, const fs::path& cache) {
   return folder;
 }
 
-TEST(Determinism, TwoRunsOnTwoThreadsWriteTheSameOutputs) {
-  const fs::path root = fs::temp_directory_path() / ("sphlab-determinism-" + std::to_string(getpid()));
+// Two threads are the machine's; three are the fewest whose partial sums an arrival-order
+// reduction could add in different orders (two sums add the same either way round).
+class Determinism : public testing::TestWithParam<int> {};
+
+TEST_P(Determinism, TwoRunsWriteTheSameOutputs) {
+  const int threads = GetParam();
+  const fs::path root = fs::temp_directory_path() /
+                        ("sphlab-determinism-" + std::to_string(getpid()) + "-" + std::to_string(threads));
   fs::remove_all(root);
   fs::create_directories(root);
-  const fs::path a = run_collapse(root / "a", root / "cache");
-  const fs::path b = run_collapse(root / "b", root / "cache");
+  const fs::path a = run_collapse(root / "a", root / "cache", threads);
+  const fs::path b = run_collapse(root / "b", root / "cache", threads);
   const std::string csv_a = read(a / "diagnostics.csv"), csv_b = read(b / "diagnostics.csv");
   ASSERT_FALSE(csv_a.empty());
   EXPECT_EQ(csv_a, csv_b) << "diagnostics.csv differs between two identical runs";
@@ -57,5 +64,10 @@ TEST(Determinism, TwoRunsOnTwoThreadsWriteTheSameOutputs) {
   EXPECT_NE(read(root / "a.out").find("sinks: 1 formed"), std::string::npos) << read(root / "a.out");
   fs::remove_all(root);
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, Determinism, testing::Values(2, 3),
+                         [](const testing::TestParamInfo<int>& info) {
+                           return std::to_string(info.param) + "Threads";
+                         });
 
 }  // namespace
