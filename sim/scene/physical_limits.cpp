@@ -56,6 +56,10 @@ void check_physical_limits(const Scene& s) {
                 "the viscous step limit would stall the run");
   check.at_most("physics.viscosity.beta", viscosity.beta, limits::max_viscosity, 1, "",
                 "the viscous step limit would stall the run");
+  check.at_most("physics.gravity.softening", s.softening_factor, limits::max_softening_factor,
+                1, "mean smoothing lengths",
+                "wider than any body, so that gravity would be off (physics.gravity.enabled = "
+                "false says so)");
   const auto& smoothing = s.physics.hydro.smoothing;
   for (const BodySpec& b : s.bodies) {
     const std::string key = "bodies." + b.name;

@@ -24,6 +24,10 @@ inline constexpr double max_steps = 1e8;
 // Monaghan's alpha = 1, beta = 2 (thesis eq. 30); at a hundred times those the viscous time
 // step (eq. 55) is a hundredth of the sound-crossing one and the flow is all viscosity.
 inline constexpr double max_viscosity = 200;
+// Gravity's softening in mean smoothing lengths: a body of N particles spans about
+// (N / N_ngb)^(1/3) of them, ~250 at a billion, so a softening wider than a thousand is wider
+// than any body: gravity switched off in all but name.
+inline constexpr double max_softening_factor = 1e3;
 }  // namespace limits
 
 // Throws SceneError naming the file, the key, the value in the scene's units and the bound.

@@ -18,6 +18,18 @@
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/text_file.hpp"
 
+// GCC names the sanitizers in predefined macros, clang through __has_feature.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SPHLAB_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define SPHLAB_SANITIZED 1
+#endif
+#endif
+#ifndef SPHLAB_SANITIZED
+#define SPHLAB_SANITIZED 0
+#endif
+
 namespace sphlab::app {
 namespace {
 
@@ -78,7 +90,7 @@ TEST_F(CommandLine, EmptyOutputFolderIsRefused) {
 }
 
 TEST_F(CommandLine, ParticlesBeyondTheMemoryAreRefusedBeforeAllocating) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if SPHLAB_SANITIZED
   GTEST_SKIP() << "sanitizer runtimes reserve more address space than the limit this test sets";
 #else
   // An address-space limit of 3 GB stands for a small machine: ten million particles need

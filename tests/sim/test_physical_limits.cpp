@@ -41,6 +41,9 @@ TEST(PhysicalLimits, AbsurdValuesAreRefusedNamingTheirKey) {
       {"integrator.max_dt=1e308", "integrator.max_dt"},
       // Refused as time.end's "expected a number, got 9.6": its range began at infinity.
       {"time.start=1e308", "time.start"},
+      // Its square overflowed to infinity and the relaxation stopped as unstable (exit 3).
+      {"physics.gravity.softening=1e308", "physics.gravity.softening"},
+      {"physics.gravity.softening=1e4", "physics.gravity.softening"},
   };
   for (const auto& [override, key] : cases) {
     const std::string message = refusal(override);
