@@ -15,20 +15,9 @@
 #include <string>
 
 #include "sim/app/run_folder.hpp"
+#include "tests/support/sanitizers.hpp"
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/text_file.hpp"
-
-// GCC names the sanitizers in predefined macros, clang through __has_feature.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SPHLAB_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define SPHLAB_SANITIZED 1
-#endif
-#endif
-#ifndef SPHLAB_SANITIZED
-#define SPHLAB_SANITIZED 0
-#endif
 
 namespace sphlab::app {
 namespace {

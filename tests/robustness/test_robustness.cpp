@@ -24,6 +24,7 @@
 
 #include "sim/ic/relax_cache.hpp"
 #include "sim/scene/scene.hpp"
+#include "tests/support/sanitizers.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace sphlab {
@@ -396,9 +397,11 @@ TEST_F(Resources, AbsurdRequestsAreRefusedBeforeAllocating) {
   const fs::path roche = scenes / "roche.toml";
   expect_refused(sphlab(run(roche, {"resolution.particles=100000000"})), "1e8 particles",
                  {"resolution.particles"});
-  // 2e7 particles need several GB (1e6 fit in 2 GB and ran).
-  expect_refused(sphlab(run(roche, {"resolution.particles=20000000"}), "", "ulimit -v 1000000;"),
-                 "2e7 particles in 1 GB", {"resolution.particles"});
+  // 2e7 particles need several GB (1e6 fit in 2 GB and ran). The sanitizers' runtimes cannot
+  // start under an address-space limit.
+  if (!SPHLAB_SANITIZED)
+    expect_refused(sphlab(run(roche, {"resolution.particles=20000000"}), "", "ulimit -v 1000000;"),
+                   "2e7 particles in 1 GB", {"resolution.particles"});
   for (const std::string threads : {"0", "-1", "100000", "lots", "1e9"})
     expect_refused(sphlab("run " + quote(roche.string()) + " --out " + quote(out().string()) +
                           " --threads " + threads),
