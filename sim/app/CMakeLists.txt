@@ -23,6 +23,7 @@ add_executable(sphlab
   run_command.cpp
   resume.cpp
   stop_signals.cpp
+  wait_policy.cpp
   bench_command.cpp
   bench_gravity.cpp
   bench_step.cpp

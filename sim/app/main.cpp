@@ -20,6 +20,7 @@
 #include "sim/app/run_limits.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/validate_command.hpp"
+#include "sim/app/wait_policy.hpp"
 
 namespace {
 
@@ -30,21 +31,10 @@ void add_overrides(CLI::App* command, std::vector<std::string>& overrides, const
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
-// OpenMP threads that spin while they wait for each other take the cores from a laptop's or a
-// shared machine's other jobs, and stall a whole step when one of them is descheduled. Threads
-// that sleep instead ran the 3e4-particle giant impact 1.3-2.4x faster with other jobs running
-// and as fast on an idle machine. libgomp reads the policy before main(), so the program
-// restarts itself once with it set; a policy the user chose is kept.
-void let_waiting_threads_sleep(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
-  ::execv("/proc/self/exe", argv);  // returns only if it failed: then run with the default
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  let_waiting_threads_sleep(argv);
+  sphlab::app::keep_command_line(argv);
   sphlab::render::tune_allocator_for_rendering();
 
   CLI::App app{"sphlab: smoothed particle hydrodynamics models of astronomy, rendered as movies"};
@@ -193,6 +183,9 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  // A run restarts itself once its scene is known to be good (run_command); every other
+  // command before it starts.
+  if (!*run && !*resume) sphlab::app::let_waiting_threads_sleep();
   try {
     if (*run) {
       if (run_options.resume && run_options.out && *run_options.out != *run_options.resume) {

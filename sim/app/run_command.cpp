@@ -17,6 +17,7 @@
 #include "sim/app/resume.hpp"
 #include "sim/app/run_limits.hpp"
 #include "sim/app/stop_signals.hpp"
+#include "sim/app/wait_policy.hpp"
 #include "sim/io/checkpoint.hpp"
 #include "sim/io/frame_data.hpp"
 #include "sim/io/frame_data_series.hpp"
@@ -156,6 +157,7 @@ int run_command(const RunOptions& options) {
                elide(scene.file.string(), 200), scene.particles, problem);
     return 2;
   }
+  let_waiting_threads_sleep();
   // Held until the run returns: no other run writes here meanwhile (declared first, so released
   // after every output below is finished or removed).
   std::optional<RunFolder> owned;
