@@ -45,7 +45,7 @@ foreach(target IN LISTS fuzz_targets)
   list(FILTER target_seeds EXCLUDE REGEX "/corpus/(relax_cache|report_json|snapshot|checkpoint|frame_data)$")
   file(MAKE_DIRECTORY ${seeds}/${target})
 
-  add_executable(sphlab_fuzz_replay_${target} ${target}.cpp replay_main.cpp)
+  add_executable(sphlab_fuzz_replay_${target} ${target}.cpp replay_main.cpp sanitizer_options.cpp)
   target_link_libraries(sphlab_fuzz_replay_${target} PRIVATE ${fuzz_${target}_libs})
   add_dependencies(sphlab_fuzz_replay_${target} sphlab_fuzz_seeds)
   add_test(NAME fuzz.replay.${target}
@@ -55,7 +55,7 @@ foreach(target IN LISTS fuzz_targets)
   set_tests_properties(fuzz.replay.${target} PROPERTIES LABELS fuzz TIMEOUT ${replay_timeout})
 
   if(SPHLAB_FUZZ)
-    add_executable(sphlab_fuzz_${target} ${target}.cpp)
+    add_executable(sphlab_fuzz_${target} ${target}.cpp sanitizer_options.cpp)
     target_link_libraries(sphlab_fuzz_${target} PRIVATE ${fuzz_${target}_libs})
     target_link_options(sphlab_fuzz_${target} PRIVATE -fsanitize=fuzzer)
     add_dependencies(sphlab_fuzz_${target} sphlab_fuzz_seeds)
