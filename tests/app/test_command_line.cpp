@@ -105,9 +105,10 @@ TEST_F(CommandLine, RunIntoAFolderAnotherRunHoldsIsRefusedAtOnce) {
 }
 
 TEST_F(CommandLine, ALongTitleIsNotEchoedWhole) {
-  // 30 kB, far longer than a line is read, and within what a snapshot can store of it.
+  // 10 MB, far longer than a line is read and than an HDF5 object header holds (the snapshots
+  // keep it whole all the same).
   const fs::path scene = scratch_ / "titled.toml";
-  const std::string title(30'000, 'T');
+  const std::string title(10'000'000, 'T');
   std::ofstream(scene) << std::regex_replace(read(roche_scene), std::regex("title = \"[^\"]*\""),
                                              "title = \"" + title + "\"",
                                              std::regex_constants::format_first_only);
@@ -118,7 +119,7 @@ TEST_F(CommandLine, ALongTitleIsNotEchoedWhole) {
             0)
       << stderr_.substr(0, 2000);
   EXPECT_LT(stderr_.size(), 10000u) << "the title was echoed whole";
-  EXPECT_NE(stderr_.find("TTTTTTTTTT... (30000 bytes)"), std::string::npos)
+  EXPECT_NE(stderr_.find("TTTTTTTTTT... (10000000 bytes)"), std::string::npos)
       << stderr_.substr(0, 500);
 }
 

@@ -328,6 +328,95 @@ TEST_F(OutputFolder, AnUnwritableFolderIsRefused) {
                  {"locked"});
 }
 
+// ---- Interrupted and concurrent runs ----
+
+std::string fmt_signal(const char* signal, double seconds) {
+  return std::string("SIG") + signal + " after " + std::to_string(seconds) + " s";
+}
+
+class Interruption : public Program {
+ protected:
+  // A tiny run of the Roche scene over `frames` frames, as arguments (forty: about a second).
+  std::string longer_run(int frames) const {
+    const fs::path roche = scenes / "roche.toml";
+    std::vector<std::string> overrides = tiny_run(roche);
+    const Scene s = load_scene(roche, {});
+    overrides.back() = "time.end=" + std::to_string((s.start_time + frames * s.output_interval) /
+                                                    s.units.time);
+    return run(roche, overrides);
+  }
+  // `sphlab ARGS` sent `signal` after `seconds` (timeout(1) passes on the exit status, 128 +
+  // the signal for a run it killed).
+  int signalled(const std::string& args, const char* signal, double seconds) {
+    const std::string command =
+        "SPHLAB_CACHE=" + quote(cache.string()) + " timeout --preserve-status -s " + signal + " " +
+        std::to_string(seconds) + " " + SPHLAB_BINARY + " " + args + " > /dev/null 2> " +
+        quote((scratch_ / "stderr.txt").string());
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  // Every file under a final name is whole: the movie ends with its index, the CSV with a line.
+  void expect_whole_files(const std::string& what) {
+    if (!fs::exists(out())) return;
+    for (const auto& entry : fs::recursive_directory_iterator(out())) {
+      const fs::path& f = entry.path();
+      if (f.filename().string().find(".partial") != std::string::npos) continue;
+      if (f.extension() == ".mp4") {
+        EXPECT_NE(read(f).find("moov"), std::string::npos) << what << ": a half movie " << f;
+      }
+      if (f.extension() == ".csv" || f.extension() == ".log") {
+        const std::string text = read(f);
+        EXPECT_TRUE(text.empty() || text.back() == '\n') << what << ": a half line in " << f;
+      }
+    }
+  }
+};
+
+// SIGINT and SIGTERM at any moment end the run with 130 or 143 (or 0 if it had finished), a
+// playable movie and nothing left under a temporary name; SIGKILL can leave temporaries but
+// never a half file under a final name, and the next run into the folder clears them.
+TEST_F(Interruption, SignalsAtAnyMomentLeaveOnlyWholeFiles) {
+  const std::string args = longer_run(40);
+  const std::pair<const char*, int> signals[] = {{"INT", 130}, {"TERM", 143}, {"KILL", 137}};
+  for (const auto& [signal, status] : signals)
+    for (double seconds : {0.2, 0.7, 1.5}) {
+      std::error_code ignored;
+      fs::remove_all(out(), ignored);
+      const std::string what = fmt_signal(signal, seconds);
+      const int got = signalled(args, signal, seconds);
+      EXPECT_TRUE(got == status || got == 0) << what << ": exit " << got << "\n"
+                                             << read(scratch_ / "stderr.txt");
+      expect_whole_files(what);
+      if (status != 137) expect_clean_folder(Outcome{got == 0 ? 0 : 1, ""}, what, "roche");
+    }
+  // After the last SIGKILL the folder is used again: the new run holds it and clears the rest.
+  const Outcome o = sphlab(run(scenes / "roche.toml", tiny_run(scenes / "roche.toml")));
+  EXPECT_EQ(o.status, 0) << o.err;
+  expect_clean_folder(o, "a run after SIGKILL", "roche");
+}
+
+// Two runs started together into one folder: one runs, the other is refused (exit 2, naming the
+// folder's holder) once the lock has stayed held for the moment a run waits for a holder that
+// is being killed, and what the first publishes is whole. The runs last several times that.
+TEST_F(Interruption, TwoRunsIntoOneFolderCannotBothWrite) {
+  const std::string args = longer_run(300);
+  const fs::path a = scratch_ / "a.status", b = scratch_ / "b.status";
+  const std::string one = "SPHLAB_CACHE=" + quote(cache.string()) + " timeout -k 5 " +
+                          std::to_string(hang_seconds) + " " + SPHLAB_BINARY + " " + args;
+  const std::string command = "(" + one + " > /dev/null 2> " + quote((scratch_ / "a.err").string()) +
+                              "; echo $? > " + quote(a.string()) + ") & (" + one +
+                              " > /dev/null 2> " + quote((scratch_ / "b.err").string()) +
+                              "; echo $? > " + quote(b.string()) + ") & wait";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const int status_a = std::stoi(read(a)), status_b = std::stoi(read(b));
+  EXPECT_EQ(std::min(status_a, status_b), 0) << read(scratch_ / "a.err") << read(scratch_ / "b.err");
+  EXPECT_EQ(std::max(status_a, status_b), 2) << read(scratch_ / "a.err") << read(scratch_ / "b.err");
+  const std::string refusal = read(scratch_ / (status_a == 2 ? "a.err" : "b.err"));
+  EXPECT_NE(refusal.find("in use by another sphlab run"), std::string::npos) << refusal;
+  expect_whole_files("two runs into one folder");
+  expect_clean_folder(Outcome{0, ""}, "two runs into one folder", "roche");
+}
+
 // ---- Damaged relax-cache entries are rebuilt, never trusted ----
 
 class CacheDamage : public Program {
