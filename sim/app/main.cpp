@@ -165,13 +165,16 @@ int main(int argc, char** argv) {
   sweep_collect->add_option("folder", sweep_folder, "The sweep's folder")->required();
   sphlab::app::add_bench_commands(app);
 
-  // Runs after parsing, before any subcommand's callback.
+  // Runs after parsing, before any subcommand's callback (the benches run in theirs).
   app.parse_complete_callback([&] {
     if (threads > 0) omp_set_num_threads(threads);
     // OMP_NUM_THREADS is a thread count given another way, and as able to crash the runtime.
     if (threads == 0 && omp_get_max_threads() > sphlab::app::max_threads())
       throw CLI::ValidationError(
           "OMP_NUM_THREADS", sphlab::app::threads_problem(std::to_string(omp_get_max_threads())));
+    // A run restarts itself once its scene is known to be good (run_command); every other
+    // command here, before it starts.
+    if (!*run && !*resume) sphlab::app::let_waiting_threads_sleep();
   });
   try {
     app.parse(argc, argv);
@@ -183,9 +186,6 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // A run restarts itself once its scene is known to be good (run_command); every other
-  // command before it starts.
-  if (!*run && !*resume) sphlab::app::let_waiting_threads_sleep();
   try {
     if (*run) {
       if (run_options.resume && run_options.out && *run_options.out != *run_options.resume) {
