@@ -10,6 +10,8 @@
 #include "sim/kernels/cubic_spline.hpp"
 #include "sim/kernels/poly6.hpp"
 #include "sim/kernels/spiky.hpp"
+#include "sim/kernels/wendland_c2.hpp"
+#include "sim/kernels/wendland_c4.hpp"
 
 namespace sphlab::kernels {
 
@@ -97,6 +99,54 @@ struct Lanes<CubicSpline> {
     const D outer = D::broadcast(-6.0 * CubicSpline::normalisation) * d * d / (h4 * r);
     return zero_unless(less(r2, h * h),
                              select(less(u, D::broadcast(0.5)), inner, outer));
+  }
+};
+
+// Wendland C2 (Dehnen & Aly 2012): 21 / (2 pi h^3) (1 - u)^4 (1 + 4u), gradient
+// -20 * 21 / (2 pi h^5) (1 - u)^3.
+template <>
+struct Lanes<WendlandC2> {
+  using D = simd::Double8;
+  static D value(const D& r2, const D& h) {
+    const D u = sqrt(r2) / h;
+    const D d = D::broadcast(1.0) - u;
+    const D d2 = d * d;
+    const D h3 = h * h * h;
+    return zero_unless(less(r2, h * h), D::broadcast(WendlandC2::normalisation) * d2 * d2 *
+                                            (D::broadcast(1.0) + D::broadcast(4.0) * u) / h3);
+  }
+  static D gradient_factor(const D& r2, const D& h) {
+    const D u = sqrt(r2) / h;
+    const D d = D::broadcast(1.0) - u;
+    const D h2 = h * h;
+    return zero_unless(less(r2, h2), D::broadcast(-20.0 * WendlandC2::normalisation) * d * d * d /
+                                         (h2 * h2 * h));
+  }
+};
+
+// Wendland C4 (Dehnen & Aly 2012): 495 / (32 pi h^3) (1 - u)^6 (1 + 6u + 35u^2/3), gradient
+// -(56/3) 495 / (32 pi h^5) (1 - u)^5 (1 + 5u).
+template <>
+struct Lanes<WendlandC4> {
+  using D = simd::Double8;
+  static D value(const D& r2, const D& h) {
+    const D u = sqrt(r2) / h;
+    const D d = D::broadcast(1.0) - u;
+    const D d3 = d * d * d;
+    const D h3 = h * h * h;
+    const D shape =
+        D::broadcast(1.0) + u * (D::broadcast(6.0) + u * D::broadcast(35.0 / 3.0));
+    return zero_unless(less(r2, h * h),
+                       D::broadcast(WendlandC4::normalisation) * d3 * d3 * shape / h3);
+  }
+  static D gradient_factor(const D& r2, const D& h) {
+    const D u = sqrt(r2) / h;
+    const D d = D::broadcast(1.0) - u;
+    const D d2 = d * d;
+    const D h2 = h * h;
+    return zero_unless(less(r2, h2),
+                       D::broadcast(-(56.0 / 3.0) * WendlandC4::normalisation) * d2 * d2 * d *
+                           (D::broadcast(1.0) + D::broadcast(5.0) * u) / (h2 * h2 * h));
   }
 };
 

@@ -240,6 +240,24 @@ void read_sph(TableReader sph, const Units& u, HydroConfig& hydro) {
   sph.finish();
 }
 
+// The density kernel and the kernel whose gradient gives the pressure and viscous forces;
+// the thesis's pair (poly6 for density, §3.5.1; spiky for pressure, §3.5.2) by default.
+void read_kernels(TableReader kernels_table, HydroConfig& hydro) {
+  using kernels::KernelName;
+  const auto named = [&](std::string_view key, KernelName fallback) {
+    return kernels_table.choice<KernelName>(
+        key, fallback,
+        {{kernels::kernel_name(KernelName::poly6), KernelName::poly6},
+         {kernels::kernel_name(KernelName::spiky), KernelName::spiky},
+         {kernels::kernel_name(KernelName::cubic_spline), KernelName::cubic_spline},
+         {kernels::kernel_name(KernelName::wendland_c2), KernelName::wendland_c2},
+         {kernels::kernel_name(KernelName::wendland_c4), KernelName::wendland_c4}});
+  };
+  hydro.kernels.density = named("density", hydro.kernels.density);
+  hydro.kernels.gradient = named("gradient", hydro.kernels.gradient);
+  kernels_table.finish();
+}
+
 void read_viscosity(TableReader viscosity, HydroConfig& hydro) {
   hydro.viscosity_enabled = viscosity.boolean("enabled", true);
   hydro.viscosity.alpha = viscosity.number("alpha", 1.0, Range::non_negative());
@@ -277,6 +295,7 @@ void read_gravity(TableReader gravity, Scene& s) {
 void read_physics(TableReader physics, Scene& s) {
   PhysicsConfig& p = s.physics;
   read_sph(physics.table("sph"), s.units, p.hydro);
+  read_kernels(physics.table("kernels"), p.hydro);
   read_viscosity(physics.table("viscosity"), p.hydro);
   read_gravity(physics.table("gravity"), s);
   p.eos = read_eos(physics.table("eos"), s.bodies, p.gravity.G);

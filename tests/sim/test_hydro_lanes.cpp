@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "random_sets.hpp"
 #include "sim/hydro/density.hpp"
@@ -95,6 +96,8 @@ TEST(HydroLanes, DensityEqualsTheScalarSumToRoundOff) {
   expect_same_density<kernels::Poly6>(3000, 1);
   expect_same_density<kernels::Spiky>(3000, 2);
   expect_same_density<kernels::CubicSpline>(3000, 3);
+  expect_same_density<kernels::WendlandC2>(3000, 10);
+  expect_same_density<kernels::WendlandC4>(3000, 11);
 }
 
 // The scale of each sum: sum_j m_j |term_j|, from the scalar pair terms.
@@ -139,12 +142,60 @@ TEST(HydroLanes, ForcesEqualTheScalarSumsToRoundOff) {
   expect_same_forces<kernels::Spiky>(3000, 4, nullptr);
   expect_same_forces<kernels::Poly6>(3000, 5, nullptr);
   expect_same_forces<kernels::CubicSpline>(3000, 6, nullptr);
+  expect_same_forces<kernels::WendlandC2>(3000, 12, nullptr);
+  expect_same_forces<kernels::WendlandC4>(3000, 13, nullptr);
 }
 
 TEST(HydroLanes, ForcesOnAnActiveSubsetEqualTheScalarSums) {
   ActiveSet active;
   active.select(3000, [](std::size_t i) { return i % 7 == 3; });
   expect_same_forces<kernels::Spiky>(3000, 8, &active);
+}
+
+// Each kernel's lane form against its scalar form, from the centre to beyond the support and
+// at several h: the same operations in the same order, so they differ only where the compiler
+// fused a multiply and an add in one form and not the other, one rounding of an intermediate
+// each time. Every kernel's intermediates are within a factor ~4 of its value or gradient
+// (the cubic spline's 1 - 6u^2 (1 - u) >= 1/4 on its inner branch; the Wendland polynomials'
+// terms are all positive), so 16 ulp of the result bounds a few such roundings. Poly6 alone
+// forms h^2 - r^2, where a fused h h - r^2 in one form keeps the rounding of h^2 that the other
+// makes: that difference is multiplied by h^2 / (h^2 - r^2) near the edge of the support.
+template <class Kernel>
+constexpr bool cancels_squares = std::is_same_v<Kernel, kernels::Poly6>;
+
+template <class Kernel>
+void expect_lanes_equal_scalar() {
+  using D = simd::Double8;
+  constexpr double ulp = 0x1p-52;
+  int compared = 0;
+  for (const double h : {1e-3, 0.37, 1.0, 6.4e6})
+    for (int k = 0; k < 1100; k += 8) {
+      alignas(64) double r2[8], hs[8], value[8], gradient[8];
+      for (int l = 0; l < 8; ++l) {
+        const double r = (k + l) * 1e-3 * h;  // u from 0 to 1.107, u = 1 among them
+        r2[l] = r * r;
+        hs[l] = h;
+      }
+      kernels::Lanes<Kernel>::value(D::load(r2), D::load(hs)).store(value);
+      kernels::Lanes<Kernel>::gradient_factor(D::load(r2), D::load(hs)).store(gradient);
+      for (int l = 0; l < 8; ++l) {
+        const double w = Kernel::value(r2[l], h), g = Kernel::gradient_factor(r2[l], h);
+        const double edge =
+            cancels_squares<Kernel> && r2[l] < h * h ? 1 + 3 * h * h / (h * h - r2[l]) : 1.0;
+        ASSERT_NEAR(value[l], w, 16 * ulp * edge * std::abs(w)) << Kernel::name << " r2=" << r2[l] << " h=" << h;
+        ASSERT_NEAR(gradient[l], g, 16 * ulp * edge * std::abs(g)) << Kernel::name << " r2=" << r2[l] << " h=" << h;
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 4000);
+}
+
+TEST(KernelLanes, EveryKernelsLaneFormIsItsScalarFormToAFewUlp) {
+  expect_lanes_equal_scalar<kernels::Poly6>();
+  expect_lanes_equal_scalar<kernels::Spiky>();
+  expect_lanes_equal_scalar<kernels::CubicSpline>();
+  expect_lanes_equal_scalar<kernels::WendlandC2>();
+  expect_lanes_equal_scalar<kernels::WendlandC4>();
 }
 
 // One pair's terms, lane by lane, are the scalar form's to a few ulp: the loops differ

@@ -6,6 +6,8 @@
 
 #include "sim/kernels/poly6.hpp"
 #include "sim/kernels/spiky.hpp"
+#include "sim/kernels/wendland_c2.hpp"
+#include "sim/kernels/wendland_c4.hpp"
 
 namespace sphlab::kernels {
 namespace {
@@ -36,6 +38,17 @@ TEST(Kernel, SpikyIntegratesToOne) {
   for (double h : {1e-3, 1.0, 4.2e5}) EXPECT_NEAR(volume_integral<Spiky>(h), 1.0, 1e-8) << h;
 }
 
+TEST(Kernel, WendlandC2IntegratesToOne) {
+  // 4 pi 21/(2 pi) int u^2 (1-u)^4 (1+4u) du = 42 (B(3,5) + 4 B(4,5)) = 42 (1/105 + 1/70) = 1;
+  // the quadrature of a degree-7 polynomial in r is exact to round-off.
+  for (double h : {1e-3, 1.0, 4.2e5}) EXPECT_NEAR(volume_integral<WendlandC2>(h), 1.0, 1e-8) << h;
+}
+
+TEST(Kernel, WendlandC4IntegratesToOne) {
+  // 4 pi 495/(32 pi) (B(3,7) + 6 B(4,7) + 35/3 B(5,7)) = 495/8 (1/252 + 1/140 + 1/198) = 1.
+  for (double h : {1e-3, 1.0, 4.2e5}) EXPECT_NEAR(volume_integral<WendlandC4>(h), 1.0, 1e-8) << h;
+}
+
 TEST(Kernel, VanishAtAndBeyondSupport) {
   const double h = 2.5;
   for (double r : {h, 1.0000001 * h, 2 * h, 100 * h}) {
@@ -43,6 +56,10 @@ TEST(Kernel, VanishAtAndBeyondSupport) {
     EXPECT_EQ(Spiky::value(r * r, h), 0.0) << r;
     EXPECT_EQ(Poly6::gradient_factor(r * r, h), 0.0) << r;
     EXPECT_EQ(Spiky::gradient_factor(r * r, h), 0.0) << r;
+    EXPECT_EQ(WendlandC2::value(r * r, h), 0.0) << r;
+    EXPECT_EQ(WendlandC4::value(r * r, h), 0.0) << r;
+    EXPECT_EQ(WendlandC2::gradient_factor(r * r, h), 0.0) << r;
+    EXPECT_EQ(WendlandC4::gradient_factor(r * r, h), 0.0) << r;
   }
 }
 
@@ -62,6 +79,25 @@ void expect_gradient_is_derivative(double h) {
 
 TEST(Kernel, SpikyGradientIsDerivativeOfSpiky) { expect_gradient_is_derivative<Spiky>(1.3); }
 TEST(Kernel, Poly6GradientIsDerivativeOfPoly6) { expect_gradient_is_derivative<Poly6>(1.3); }
+TEST(Kernel, WendlandC2GradientIsDerivativeOfWendlandC2) {
+  expect_gradient_is_derivative<WendlandC2>(1.3);
+  expect_gradient_is_derivative<WendlandC2>(3.7e6);
+}
+TEST(Kernel, WendlandC4GradientIsDerivativeOfWendlandC4) {
+  expect_gradient_is_derivative<WendlandC4>(1.3);
+  expect_gradient_is_derivative<WendlandC4>(3.7e6);
+}
+
+TEST(Kernel, WendlandGradientsVanishSmoothlyAtTheCentre) {
+  // Both are smooth at r = 0: (dW/dr)/r tends to -20 * 21/(2 pi) h^-5 (C2) and
+  // -(56/3) * 495/(32 pi) h^-5 (C4), so dW/dr itself falls linearly to zero, as poly6's does.
+  const double h = 2.0, h5 = 32.0;
+  EXPECT_NEAR(WendlandC2::gradient_factor(0.0, h) * h5, -20.0 * 21.0 / (2 * constants::pi), 1e-12);
+  EXPECT_NEAR(WendlandC4::gradient_factor(0.0, h) * h5,
+              -(56.0 / 3.0) * 495.0 / (32 * constants::pi), 1e-12);
+  EXPECT_NEAR(WendlandC2::value(0.0, h) * 8.0, 21.0 / (2 * constants::pi), 1e-15);
+  EXPECT_NEAR(WendlandC4::value(0.0, h) * 8.0, 495.0 / (32 * constants::pi), 1e-15);
+}
 
 TEST(Kernel, SpikyGradientStaysFiniteAtTheCentre) {
   // Thesis §3.5.2: spiky's dW/dr tends to -45/(pi h^4) as r -> 0, where poly6's vanishes.

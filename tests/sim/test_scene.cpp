@@ -143,6 +143,20 @@ TEST_F(BadScene, UnknownRenderAndCameraChoicesAreRefusedNamingTheAllowedOnes) {
                  {"camera.mode", R"("fixed", "orbit", "follow")", "spin"});
 }
 
+TEST_F(BadScene, UnknownKernelsAreRefusedNamingTheAllowedOnes) {
+  const std::string allowed =
+      R"(expected one of "poly6", "spiky", "cubic_spline", "wendland_c2", "wendland_c4")";
+  expect_refused(roche_scene, "--set physics.kernels.density=gaussian",
+                 {"roche.toml", "physics.kernels.density", allowed, "got \"gaussian\""});
+  expect_refused(scene_with(R"(\[physics.viscosity\])",
+                            "[physics.kernels]\ngradient = \"wendland_c6\"\n\n[physics.viscosity]"),
+                 "", {"edited.toml", "physics.kernels.gradient", allowed, "wendland_c6"});
+  expect_refused(roche_scene, "--set physics.kernels.gradient=3",
+                 {"physics.kernels.gradient", "expected a string"});
+  expect_refused(roche_scene, "--set physics.kernels.pressure=spiky",
+                 {"unknown key 'physics.kernels.pressure'"});
+}
+
 TEST_F(BadScene, LongValuesAreCutShortInTheMessage) {
   // A value of any length is repeated only as far as it helps to recognise it: the line still
   // names the file, the key and what was expected.
@@ -206,6 +220,30 @@ TEST(Scene, RenderAndCameraChoicesAreReadAsTheirNamedValues) {
                                                 "render.colour_by=body"});
   EXPECT_EQ(follow.camera.mode, CameraSpec::Mode::follow);
   EXPECT_EQ(follow.render.colour_by, RenderSpec::ColourBy::body);
+}
+
+TEST(Scene, KernelsAreTheScenesChoiceAndThesisPairByDefault) {
+  using kernels::KernelName;
+  const Scene defaults = load_scene(roche_scene, {});  // names no kernels
+  EXPECT_EQ(defaults.physics.hydro.kernels.density, KernelName::poly6);
+  EXPECT_EQ(defaults.physics.hydro.kernels.gradient, KernelName::spiky);
+  const std::pair<const char*, KernelName> every[] = {
+      {"poly6", KernelName::poly6},
+      {"spiky", KernelName::spiky},
+      {"cubic_spline", KernelName::cubic_spline},
+      {"wendland_c2", KernelName::wendland_c2},
+      {"wendland_c4", KernelName::wendland_c4}};
+  for (const auto& [name, kernel] : every) {
+    const Scene chosen = load_scene(roche_scene, {std::string("physics.kernels.density=") + name,
+                                                  std::string("physics.kernels.gradient=") + name});
+    EXPECT_EQ(chosen.physics.hydro.kernels.density, kernel) << name;
+    EXPECT_EQ(chosen.physics.hydro.kernels.gradient, kernel) << name;
+    EXPECT_EQ(kernels::kernel_name(kernel), name);
+  }
+  // One may be given without the other, which keeps its default.
+  const Scene one = load_scene(roche_scene, {"physics.kernels.gradient=wendland_c2"});
+  EXPECT_EQ(one.physics.hydro.kernels.density, KernelName::poly6);
+  EXPECT_EQ(one.physics.hydro.kernels.gradient, KernelName::wendland_c2);
 }
 
 TEST(Scene, UnitsAreConvertedToSI) {

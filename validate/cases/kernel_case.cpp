@@ -260,8 +260,9 @@ report::Case kernel_case(const Context& context) {
   c.name = "kernel_consistency";
   c.description =
       "Every kernel of sim/kernels: poly6 (thesis eq. 22, the density kernel), spiky (eq. 23-24, "
-      "the pressure-gradient kernel) and the M4 cubic spline (Monaghan & Lattanzio 1985, one "
-      "kernel for both). Each must integrate to one (eq. 16), its gradient must be the "
+      "the pressure-gradient kernel), the M4 cubic spline (Monaghan & Lattanzio 1985, one "
+      "kernel for both) and Wendland's C2 and C4 functions (Dehnen & Aly 2012, likewise for "
+      "both). Each must integrate to one (eq. 16), its gradient must be the "
       "derivative of its value, and on a uniform face-centred cubic lattice at the simulation's "
       "57 neighbours the SPH density (the simulation's own summation routine) and the "
       "normalisation of the SPH gradient of a linear field must be exact to the lattice's "
@@ -282,15 +283,18 @@ report::Case kernel_case(const Context& context) {
       "its relaxed polytropes sit slightly too compact (polytrope_equilibrium)."};
   report::Chart shape_chart{"Kernel shapes (support radius h = 1)", "r / h", "W h^3, h^4 dW/dr",
                             false, false, {},
-                            "The three kernels and their radial derivatives: poly6's and the "
-                            "cubic spline's slopes vanish at r = 0, spiky's does not (thesis "
-                            "§3.5.2)."};
+                            "The five kernels and their radial derivatives: the slopes of all "
+                            "but spiky vanish at r = 0, spiky's does not (thesis §3.5.2); at "
+                            "equal support the Wendland kernels are more centrally concentrated "
+                            "than poly6 and M4, which is why they want more neighbours."};
   if (context.fault() == Fault::kernel_normalisation)
     add_kernel<Misnormalised<kernels::Poly6>>(c, density_chart, gradient_chart, shape_chart, true);
   else
     add_kernel<kernels::Poly6>(c, density_chart, gradient_chart, shape_chart, true);
   add_kernel<kernels::Spiky>(c, density_chart, gradient_chart, shape_chart, false);
   add_kernel<kernels::CubicSpline>(c, density_chart, gradient_chart, shape_chart, true);
+  add_kernel<kernels::WendlandC2>(c, density_chart, gradient_chart, shape_chart, true);
+  add_kernel<kernels::WendlandC4>(c, density_chart, gradient_chart, shape_chart, true);
   c.charts = {density_chart, gradient_chart, shape_chart};
   return c;
 }
