@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "sim/core/active_set.hpp"
+#include "sim/core/domain.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/core/simd.hpp"
@@ -16,12 +17,13 @@ namespace sphlab::hydro {
 // symmetric smoothing length h_ij = max(h_i, h_j) (eq. 51), the particle itself included:
 //   rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, h_ij).
 // Also counts N_i, the neighbours inside the particle's own h_i, for eq. (49). For the active
-// particles only if `active` is given.
+// particles only if `active` is given. r_ij is taken through `boundary`: the minimum image in
+// a periodic box (sim/core/domain.hpp).
 //
 // The reference form: one neighbour at a time.
-template <class Kernel = kernels::Poly6>
+template <class Kernel = kernels::Poly6, class Boundary = OpenSpace>
 void compute_density_scalar(Particles& p, const tree::NeighbourLists& neighbours,
-                            const ActiveSet* active = nullptr) {
+                            const ActiveSet* active = nullptr, const Boundary& boundary = {}) {
   const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -31,7 +33,7 @@ void compute_density_scalar(Particles& p, const tree::NeighbourLists& neighbours
     double rho = p.mass[i] * Kernel::value(0.0, hi);
     std::uint32_t inside_own_h = 0;
     for (const std::uint32_t j : neighbours.of(i)) {
-      const double r2 = (p.position[j] - xi).squaredNorm();
+      const double r2 = boundary.separation(p.position[j] - xi).squaredNorm();
       rho += p.mass[j] * Kernel::value(r2, std::max(hi, p.smoothing_length[j]));
       inside_own_h += r2 <= hi * hi;
     }
@@ -47,9 +49,9 @@ void compute_density_scalar(Particles& p, const tree::NeighbourLists& neighbours
 // (kernels/kernel_lanes.hpp) and the sum adds them in eight lane-wise partial sums, so rho
 // differs from compute_density_scalar by round-off only (bound in test_hydro_lanes). N_i is the
 // same integer.
-template <class Kernel = kernels::Poly6>
+template <class Kernel = kernels::Poly6, class Boundary = OpenSpace>
 void compute_density(Particles& p, const tree::NeighbourLists& neighbours,
-                     const ActiveSet* active = nullptr) {
+                     const ActiveSet* active = nullptr, const Boundary& boundary = {}) {
   using D = simd::Double8;
   using Index = simd::Index8;
   const double* const position = p.position.data()->data();
@@ -70,9 +72,9 @@ void compute_density(Particles& p, const tree::NeighbourLists& neighbours,
       const simd::Mask valid = simd::first_lanes(list.size() - b);
       const Index j = Index::load(valid, list.data() + b);
       const Index j3 = times(j, 3);
-      const D dx = D::gather(valid, position, j3) - xi;
-      const D dy = D::gather(valid, position + 1, j3) - yi;
-      const D dz = D::gather(valid, position + 2, j3) - zi;
+      const D dx = boundary.component(D::gather(valid, position, j3) - xi, 0);
+      const D dy = boundary.component(D::gather(valid, position + 1, j3) - yi, 1);
+      const D dz = boundary.component(D::gather(valid, position + 2, j3) - zi, 2);
       const D r2 = dx * dx + dy * dy + dz * dz;
       const D w = kernels::Lanes<Kernel>::value(r2, max(hi, D::gather(valid, h, j)));
       rho = rho + zero_unless(valid, D::gather(valid, mass, j) * w);
@@ -83,12 +85,16 @@ void compute_density(Particles& p, const tree::NeighbourLists& neighbours,
   }
 }
 
-// The same with the kernel chosen at run time (PhysicsConfig's hydro.kernels.density).
+// The same with the kernel chosen at run time (PhysicsConfig's hydro.kernels.density), in the
+// simulation's domain.
 inline void compute_density(kernels::KernelName kernel, Particles& p,
                             const tree::NeighbourLists& neighbours,
-                            const ActiveSet* active = nullptr) {
-  kernels::with_kernel(
-      kernel, [&]<class Kernel>(Kernel) { compute_density<Kernel>(p, neighbours, active); });
+                            const ActiveSet* active = nullptr, const Domain& domain = {}) {
+  kernels::with_kernel(kernel, [&]<class Kernel>(Kernel) {
+    with_boundary(domain, [&](const auto& boundary) {
+      compute_density<Kernel>(p, neighbours, active, boundary);
+    });
+  });
 }
 
 }  // namespace sphlab::hydro

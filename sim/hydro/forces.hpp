@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/core/active_set.hpp"
+#include "sim/core/domain.hpp"
 #include "sim/core/parallel.hpp"
 #include "sim/core/particles.hpp"
 #include "sim/core/simd.hpp"
@@ -44,10 +45,12 @@ struct PairTerms {
 //   du_i/dt =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W                        (33, 34)
 // Eq. (29) writes the viscous acceleration with a factor 1/2; eq. (32), used here, has none, and
 // the 1/2 belongs to the energy equation (33), where it splits the heat between i and j. With
-// these forms the pair terms cancel exactly in the total energy E_kin + E_int.
-template <class GradientKernel = kernels::Spiky>
-inline PairTerms pair_terms(const PairSide& i, const PairSide& j, const Viscosity& visc) {
-  const Vec3 r_ij = i.position - j.position;
+// these forms the pair terms cancel exactly in the total energy E_kin + E_int. r_ij is taken
+// through `boundary`: the minimum image in a periodic box (sim/core/domain.hpp).
+template <class GradientKernel = kernels::Spiky, class Boundary = OpenSpace>
+inline PairTerms pair_terms(const PairSide& i, const PairSide& j, const Viscosity& visc,
+                            const Boundary& boundary = {}) {
+  const Vec3 r_ij = boundary.separation(i.position - j.position);
   const double r2 = r_ij.squaredNorm();
   const double h_ij = std::max(i.smoothing_length, j.smoothing_length);
   const Vec3 grad_w = r_ij * GradientKernel::gradient_factor(r2, h_ij);
@@ -74,9 +77,10 @@ inline PairSide side_of(const Particles& p, std::size_t i) {
 // list). Overwrites acceleration and internal_energy_rate; gravity is added afterwards.
 //
 // The reference form: pair_terms() one neighbour at a time.
-template <class GradientKernel = kernels::Spiky>
+template <class GradientKernel = kernels::Spiky, class Boundary = OpenSpace>
 void compute_hydro_forces_scalar(Particles& p, const tree::NeighbourLists& neighbours,
-                                 const Viscosity& visc, const ActiveSet* active = nullptr) {
+                                 const Viscosity& visc, const ActiveSet* active = nullptr,
+                                 const Boundary& boundary = {}) {
   const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -85,7 +89,7 @@ void compute_hydro_forces_scalar(Particles& p, const tree::NeighbourLists& neigh
     Vec3 acceleration = Vec3::Zero();
     double energy_rate = 0, divergence = 0, max_mu = 0;
     for (const std::uint32_t j : neighbours.of(i)) {
-      const PairTerms t = pair_terms<GradientKernel>(self, side_of(p, j), visc);
+      const PairTerms t = pair_terms<GradientKernel>(self, side_of(p, j), visc, boundary);
       const double m_j = p.mass[j];
       acceleration += m_j * t.acceleration;
       energy_rate += m_j * t.energy_rate;
@@ -110,11 +114,12 @@ struct PairLanes {
 struct PairTermLanes {
   simd::Double8 ax, ay, az, energy_rate, divergence, mu;
 };
-template <class GradientKernel>
+template <class GradientKernel, class Boundary = OpenSpace>
 inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j,
-                                                     const Viscosity& visc) {
+                                     const Viscosity& visc, const Boundary& boundary = {}) {
   using D = simd::Double8;
-  const D rx = i.x - j.x, ry = i.y - j.y, rz = i.z - j.z;
+  const D rx = boundary.component(i.x - j.x, 0), ry = boundary.component(i.y - j.y, 1);
+  const D rz = boundary.component(i.z - j.z, 2);
   const D r2 = rx * rx + ry * ry + rz * rz;
   const D h_ij = max(j.smoothing_length, i.smoothing_length);  // std::max(h_i, h_j)'s value
   const D factor = kernels::Lanes<GradientKernel>::gradient_factor(r2, h_ij);
@@ -142,9 +147,10 @@ inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j,
 // loop's by round-off only (bounds in test_hydro_lanes). The pair terms stay antisymmetric as
 // the scalar ones are (r_ij, v_ij negate exactly; the rest is symmetric in i and j), so
 // momentum and energy are conserved to round-off as before.
-template <class GradientKernel = kernels::Spiky>
+template <class GradientKernel = kernels::Spiky, class Boundary = OpenSpace>
 void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
-                          const Viscosity& visc, const ActiveSet* active = nullptr) {
+                          const Viscosity& visc, const ActiveSet* active = nullptr,
+                          const Boundary& boundary = {}) {
   using D = simd::Double8;
   using Index = simd::Index8;
   const double* const position = p.position.data()->data();
@@ -175,7 +181,7 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
                             D::gather(valid, velocity + 1, j3), D::gather(valid, velocity + 2, j3),
                             D::gather(valid, h, j),             D::gather(valid, rho, j),
                             D::gather(valid, pressure, j),      D::gather(valid, sound_speed, j)};
-      const PairTermLanes t = pair_term_lanes<GradientKernel>(self, other, visc);
+      const PairTermLanes t = pair_term_lanes<GradientKernel>(self, other, visc, boundary);
       // Unused lanes hold 0/0 from their zero fields: masked out of every sum.
       const D m_j = D::gather(valid, mass, j);
       ax = ax + zero_unless(valid, m_j * t.ax);
@@ -198,12 +204,15 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
   }
 }
 
-// The same with the gradient kernel chosen at run time (PhysicsConfig's hydro.kernels.gradient).
+// The same with the gradient kernel chosen at run time (PhysicsConfig's hydro.kernels.gradient),
+// in the simulation's domain.
 inline void compute_hydro_forces(kernels::KernelName gradient_kernel, Particles& p,
                                  const tree::NeighbourLists& neighbours, const Viscosity& visc,
-                                 const ActiveSet* active = nullptr) {
+                                 const ActiveSet* active = nullptr, const Domain& domain = {}) {
   kernels::with_kernel(gradient_kernel, [&]<class Kernel>(Kernel) {
-    compute_hydro_forces<Kernel>(p, neighbours, visc, active);
+    with_boundary(domain, [&](const auto& boundary) {
+      compute_hydro_forces<Kernel>(p, neighbours, visc, active, boundary);
+    });
   });
 }
 

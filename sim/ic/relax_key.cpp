@@ -125,10 +125,19 @@ void write(KeyWriter& w, const sinks::SinkSettings& s) {
   SPHLAB_KEY(enabled), SPHLAB_KEY(density_threshold), SPHLAB_KEY(accretion_radius),
       SPHLAB_KEY(angular_momentum_check), SPHLAB_KEY(softening);
 }
+void write(KeyWriter& w, const Vec3& v) {
+  w.field("x", v.x()), w.field("y", v.y()), w.field("z", v.z());
+}
+void write(KeyWriter& w, const Domain& d) {
+  const auto& [periodic, origin, box] = d;
+  SPHLAB_KEY(periodic), SPHLAB_KEY(origin), SPHLAB_KEY(box);
+}
 void write(KeyWriter& w, const PhysicsConfig& p) {
-  const auto& [hydro, eos, gravity, integrator, timestep, sinks, leaf_size, damping_time] = p;
+  const auto& [hydro, eos, gravity, integrator, timestep, sinks, domain, leaf_size,
+               damping_time] = p;
   SPHLAB_KEY(hydro), SPHLAB_KEY(eos), SPHLAB_KEY(gravity), SPHLAB_KEY(integrator),
-      SPHLAB_KEY(timestep), SPHLAB_KEY(sinks), SPHLAB_KEY(leaf_size), SPHLAB_KEY(damping_time);
+      SPHLAB_KEY(timestep), SPHLAB_KEY(sinks), SPHLAB_KEY(domain), SPHLAB_KEY(leaf_size),
+      SPHLAB_KEY(damping_time);
 }
 void write(KeyWriter& w, const SphereSpec& s) {
   const auto& [particles, mass, radius, polytrope_index, target_neighbours, seed, body] = s;

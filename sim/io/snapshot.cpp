@@ -258,7 +258,8 @@ void write_hdf5(const std::filesystem::path& file, const Snapshot& s) {
   write_units(out, "/InternalCodeUnits");
   out.attribute<std::int32_t>(out.group("/Cosmology"), "Cosmological run", 0);
   out.attribute<std::int32_t>(out.group("/Policy"), "cosmological integration", 0);
-  out.attribute<std::int32_t>(out.group("/RuntimePars"), "PeriodicBoundariesOn", 0);
+  out.attribute<std::int32_t>(out.group("/RuntimePars"), "PeriodicBoundariesOn",
+                              s.periodic ? 1 : 0);
   const hid_t parameters = out.group("/Parameters");
   out.string_attribute(parameters, "Scene title", s.run_name);
   out.string_attribute(parameters, "Scene file", s.scene_file);
@@ -432,9 +433,15 @@ double half_box(const Simulation& sim) {
 Snapshot take_snapshot(const Simulation& sim, const SnapshotRun& run) {
   Snapshot s;
   s.time = sim.time();
-  const double half = half_box(sim);
-  s.shift = Vec3::Constant(half);
-  s.box_size = Vec3::Constant(2 * half);
+  if (const Domain& domain = sim.config().domain; domain.periodic) {
+    s.periodic = true;
+    s.shift = -domain.origin;
+    s.box_size = domain.box;
+  } else {
+    const double half = half_box(sim);
+    s.shift = Vec3::Constant(half);
+    s.box_size = Vec3::Constant(2 * half);
+  }
   s.run_name = run.run_name;
   s.scene_file = run.scene_file;
   s.scene_toml = run.scene_toml;

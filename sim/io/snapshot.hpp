@@ -63,8 +63,10 @@ struct Snapshot {
   // The box [0, box_size] that holds every particle with its smoothing length (what SWIFT's
   // readers take as the domain: yt leaves out particles outside it), and the shift that moved
   // the simulation's positions into it.
+  // In a periodic domain, the box itself, and the shift that puts its lowest corner at 0.
   Vec3 box_size = Vec3::Ones();
   Vec3 shift = Vec3::Zero();
+  bool periodic = false;  // written, as SWIFT does, to /RuntimePars/PeriodicBoundariesOn
   std::string run_name;    // the scene's title
   std::string scene_file;  // as given to sphlab run
   std::string scene_toml;  // the resolved scene: every key after --set

@@ -3,6 +3,7 @@
 #include <variant>
 
 #include "common/constants.hpp"
+#include "sim/core/domain.hpp"
 #include "sim/eos/eos.hpp"
 #include "sim/gravity/gravity.hpp"
 #include "sim/hydro/forces.hpp"
@@ -45,6 +46,11 @@ struct PhysicsConfig {
   Integrator integrator = BeemanIntegrator{};
   timestep::Settings timestep;
   sinks::SinkSettings sinks;
+  // Open space, or a periodic box (sim/core/domain.hpp): the neighbour search, density and
+  // forces then take minimum images and positions are wrapped into the box after each move.
+  // Periodic runs have no gravity and no point masses (no Ewald summation); Simulation refuses
+  // them.
+  Domain domain;
   int leaf_size = 32;  // particles per octree leaf (neighbour search and gravity share the tree)
   // Relaxation only: a drag a -= v / damping_time that lets a body settle into equilibrium
   // (thesis §9.2, "a dampened integrator"). 0: off.

@@ -20,7 +20,32 @@ namespace sphlab {
 using timestep::Tick;
 
 Simulation::Simulation(PhysicsConfig config, Particles gas, std::vector<PointMass> points)
-    : config_(std::move(config)), gas_(std::move(gas)), points_(std::move(points)) {}
+    : config_(std::move(config)), gas_(std::move(gas)), points_(std::move(points)) {
+  const Domain& domain = config_.domain;
+  if (!domain.periodic) return;
+  if (!(domain.box.array() > 0).all() || !domain.box.allFinite() || !domain.origin.allFinite())
+    throw std::invalid_argument("a periodic domain needs finite sides > 0 and a finite origin");
+  // Gravity in a periodic box needs Ewald summation (or a periodic mesh), which no gravity
+  // method here has; an open-space sum would be wrong near every face.
+  if (config_.gravity.enabled)
+    throw std::invalid_argument("a periodic domain cannot have gravity (no Ewald summation)");
+  if (!points_.empty())
+    throw std::invalid_argument("a periodic domain cannot hold point masses (they act by gravity)");
+}
+
+smoothing::Settings Simulation::smoothing_settings() const {
+  smoothing::Settings settings = config_.hydro.smoothing;
+  if (config_.domain.periodic) {
+    const double cap = config_.domain.max_support();
+    settings.h_max = settings.h_max > 0 ? std::min(settings.h_max, cap) : cap;
+    settings.h_min = std::min(settings.h_min, settings.h_max);
+  }
+  return settings;
+}
+
+void Simulation::wrap_positions() {
+  if (config_.domain.periodic) wrap_into(config_.domain, gas_.position);
+}
 
 Simulation::SteppingState Simulation::stepping_state() const {
   if (in_cycle_) throw std::logic_error("a simulation's state is saved only where it is synchronised");
@@ -94,13 +119,19 @@ void Simulation::update_tree(bool everyone_active) {
 
 void Simulation::find_neighbours() {
   tree::find_neighbours(tree_, gas_.position, gas_.smoothing_length, neighbours_,
-                        active_.is_all() ? nullptr : &active_);
+                        active_.is_all() ? nullptr : &active_, config_.domain);
   phases_.lap(Phase::neighbours);
 }
 
 int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_sweeps) {
   active_.select_all(gas_.size());
   int sweeps = 0;
+  const smoothing::Settings smoothing_limits = smoothing_settings();
+  if (config_.domain.periodic) {
+    wrap_positions();
+    // No support beyond half the box's shortest side (Domain::max_support).
+    for (double& h : gas_.smoothing_length) h = std::min(h, smoothing_limits.h_max);
+  }
   if (hydro_on()) {
     // Figure 11: from any starting h, eq. (49) reaches the target neighbour number in a few
     // sweeps. Counts are integers, so single particles keep stepping between neighbouring
@@ -110,14 +141,16 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
     while (sweeps < max_relaxation_sweeps) {
       update_tree(true);
       find_neighbours();
-      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, nullptr,
+                             config_.domain);
       ++sweeps;
-      if (smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing).mean < 3e-3) break;
+      if (smoothing::adapt_smoothing_lengths(gas_, smoothing_limits).mean < 3e-3) break;
     }
     if (internal_energy_from_eos) {
       update_tree(true);
       find_neighbours();
-      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_);
+      hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, nullptr,
+                             config_.domain);
       for (std::size_t i = 0; i < gas_.size(); ++i)
         gas_.internal_energy[i] =
             eos::initial_internal_energy(config_.eos, gas_.density[i], gas_.internal_energy[i]);
@@ -139,18 +172,19 @@ void Simulation::compute_forces(bool adapt_smoothing) {
   const ActiveSet* active = active_.is_all() ? nullptr : &active_;
   const auto indices = active_.indices();
   if (hydro_on()) {
-    if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, config_.hydro.smoothing, active);
+    if (adapt_smoothing) smoothing::adapt_smoothing_lengths(gas_, smoothing_settings(), active);
     phases_.lap(Phase::smoothing);
     find_neighbours();
     if (active) refresh_inactive_neighbours();
     phases_.lap(Phase::eos);
-    hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, active);
+    hydro::compute_density(config_.hydro.kernels.density, gas_, neighbours_, active,
+                           config_.domain);
     phases_.lap(Phase::density);
     eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
                   indices);
     phases_.lap(Phase::eos);
     hydro::compute_hydro_forces(config_.hydro.kernels.gradient, gas_, neighbours_, viscosity(),
-                                active);
+                                active, config_.domain);
     phases_.lap(Phase::hydro_forces);
   } else {
     for (const std::uint32_t i : indices) {
@@ -271,6 +305,7 @@ double Simulation::step_beeman(double dt_cap) {
   phases_.start();
   const double dt = std::min(allowed_dt(), dt_cap);
   integrators::beeman_predict(gas_, points_, dt, dt_previous_);
+  wrap_positions();
   time_ += dt;
   phases_.lap(Phase::integration);
   update_tree(true);
@@ -294,6 +329,7 @@ double Simulation::step_leapfrog(double dt_cap) {
   const Tick next = next_tick();
   const double dt = static_cast<double>(next - now_) * tick_seconds_;
   integrators::drift(gas_, now_, next, tick_seconds_);
+  wrap_positions();
   integrators::drift_points(points_, dt);
   now_ = next;
   in_cycle_ = now_ < timestep::cycle_ticks;
@@ -375,6 +411,7 @@ void Simulation::assign_steps() {
   for (const timestep::Wake& wake :
        timestep::find_wakes(gas_.step_begin, gas_.step_end, active_, neighbours_)) {
     integrators::shorten_step(gas_, wake.particle, wake.new_end, now_, tick_seconds_);
+    wrap_into(config_.domain, std::span<Vec3>(&gas_.position[wake.particle], 1));
     // It now ends on the grid of the bin whose step is new_end - now.
     gas_.time_bin[wake.particle] = static_cast<std::uint8_t>(
         timestep::max_depth - std::countr_zero(static_cast<std::uint64_t>(wake.new_end - now_)));

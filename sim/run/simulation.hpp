@@ -28,6 +28,8 @@ namespace sphlab {
 // particle has them as neighbours).
 class Simulation {
  public:
+  // Throws std::invalid_argument for a periodic domain with gravity or point masses, or
+  // without a box.
   Simulation(PhysicsConfig config, Particles gas, std::vector<PointMass> points);
 
   // Relaxes the smoothing lengths to the target neighbour number (thesis §7.1, Figure 11) and
@@ -125,6 +127,10 @@ class Simulation {
   bool hydro_on() const { return config_.hydro.enabled && gas_.size() > 0; }
   hydro::Viscosity viscosity() const;
   double softening() const { return config_.gravity.enabled ? config_.gravity.softening : 0.0; }
+  // The scene's smoothing settings, with h at most Domain::max_support() in a periodic box.
+  smoothing::Settings smoothing_settings() const;
+  // Moves the gas back into a periodic box after the positions changed.
+  void wrap_positions();
 
   double step_beeman(double dt_cap);
   double step_leapfrog(double dt_cap);

@@ -120,7 +120,11 @@ InitialState build_initial_state(const Scene& scene,
       state.points.push_back(point);
       continue;
     }
-    Particles body = relaxed_body(scene, spec, index, state.physics, log);
+    // Relaxed as relax_body relaxes every body, alone in open space, so that a periodic scene
+    // shares the cache entry of the same body in an open one.
+    PhysicsConfig isolated = state.physics;
+    isolated.domain = {};
+    Particles body = relaxed_body(scene, spec, index, isolated, log);
     std::fill(body.body.begin(), body.body.end(), body_id);
     Vec3 position = spec.position, velocity = spec.velocity;
     if (scene.collision && (spec.name == scene.collision->target || spec.name == scene.collision->impactor)) {
@@ -171,7 +175,10 @@ InitialState build_initial_state(const Scene& scene,
     const bool anchored = std::any_of(state.points.begin(), state.points.end(),
                                       [](const PointMass& p) { return p.fixed; });
     if (!anchored) {  // a fixed potential defines the frame itself
-      const Vec3 centre = moment / mass, drift = momentum / mass;
+      // A periodic box has no centre of mass to move to (the scene has placed its bodies in
+      // the box): only the bulk motion is taken out.
+      const Vec3 centre = state.physics.domain.periodic ? Vec3::Zero() : Vec3(moment / mass);
+      const Vec3 drift = momentum / mass;
       for (std::size_t i = 0; i < state.gas.size(); ++i) {
         state.gas.position[i] -= centre;
         state.gas.velocity[i] -= drift;

@@ -463,6 +463,56 @@ OutcomeSpec read_outcomes(TableReader outcomes, const Scene& s) {
   return o;
 }
 
+// [domain]: open space, or a periodic box of sides `box` whose lowest corner is `origin`
+// (default: the box centred on the scene's origin), in the scene's length unit. box and origin
+// are read whether or not the box is periodic, so that --set domain.periodic=true works on any
+// scene that names them. Refused with it: gravity (no Ewald summation), point masses (they act
+// by gravity), a collision course (set by a two-body orbit under gravity), and a gas body that
+// does not fit inside the box (its particles would overlap their own images).
+void read_domain(TableReader domain, Scene& s) {
+  const Units& u = s.units;
+  Domain& d = s.physics.domain;
+  d.periodic = domain.boolean("periodic", false);
+  const Vec3 box = domain.vector3("box", Vec3::Zero());
+  if (domain.has("box") && !(box.array() > 0).all())
+    domain.fail("box", "expected three side lengths > 0");
+  const Vec3 origin = domain.vector3("origin", -0.5 * box);
+  if (!d.periodic) {  // open space: box and origin mean nothing, and stay Domain's defaults
+    domain.finish();
+    return;
+  }
+  d.box = box * u.length;
+  d.origin = origin * u.length;
+  if (!domain.has("box"))
+    domain.fail("box", fmt::format("missing; expected three side lengths > 0 ({}) for periodic = true",
+                                   u.length_name));
+  if (!d.box.allFinite()) domain.fail("box", "expected sides that are finite in metres");
+  if (!d.origin.allFinite()) domain.fail("origin", "expected a corner that is finite in metres");
+  if (s.physics.gravity.enabled)
+    domain.fail("periodic",
+                "gravity in a periodic box needs Ewald summation, which sphlab does not have: "
+                "set physics.gravity.enabled = false");
+  for (const BodySpec& b : s.bodies) {
+    if (b.kind == BodySpec::Kind::point_mass)
+      domain.fail("periodic", fmt::format("a periodic box cannot hold the point mass '{}' "
+                                          "(bodies.{}): point masses act by gravity, which a "
+                                          "periodic box cannot have",
+                                          b.name, b.name));
+    const Vec3 low = b.position.array() - b.radius, high = b.position.array() + b.radius;
+    if ((low.array() < d.origin.array()).any() || (high.array() > (d.origin + d.box).array()).any())
+      domain.fail("box", fmt::format("body '{}' (centre [{:g}, {:g}, {:g}], radius {:g} {}) "
+                                     "does not fit inside the box [{:g}, {:g}, {:g}] + "
+                                     "[{:g}, {:g}, {:g}]",
+                                     b.name, b.position.x() / u.length, b.position.y() / u.length,
+                                     b.position.z() / u.length, b.radius / u.length, u.length_name,
+                                     origin.x(), origin.y(), origin.z(), box.x(), box.y(), box.z()));
+  }
+  if (s.collision)
+    domain.fail("periodic", "a collision course is set by a two-body orbit under gravity, which "
+                            "a periodic box cannot have: remove [collision]");
+  domain.finish();
+}
+
 }  // namespace
 
 // A reader that needs another table's values comes after it; of several problems in a file, the
@@ -500,6 +550,7 @@ Scene scene_from(toml::table root, const std::filesystem::path& file,
   read_sinks(top.table("sinks"), s);
   add_circular_orbits(s.bodies, bodies_table, s.physics.gravity.G);
   if (top.has("collision")) s.collision = read_collision(top.table("collision"), s);
+  read_domain(top.table("domain"), s);
   s.cache_relaxed_bodies = top.boolean("cache_relaxed_bodies", true);
   s.camera = read_camera(top.table("camera"), s);
   read_render(top.table("render"), s);

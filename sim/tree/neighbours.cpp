@@ -82,9 +82,13 @@ namespace {
 // is microcoded on AMD's cores), so the lanes past the count land beyond it, where the next
 // store overwrites them or the pool's slack takes them. With the portable lanes a plain loop,
 // which took a sixth less than the emulated lanes on AVX2.
+// Separations are taken through `boundary` (sim/core/domain.hpp): the minimum image in a
+// periodic box, unchanged in open space.
 constexpr std::size_t scan_slack = 8;
-std::uint32_t* scan_range(const double* x, const double* y, const double* z, const double* h,
-                          std::uint32_t begin, std::uint32_t end, std::uint32_t i, std::uint32_t* out) {
+template <class Boundary>
+std::uint32_t* scan_range(const Boundary& boundary, const double* x, const double* y,
+                          const double* z, const double* h, std::uint32_t begin, std::uint32_t end,
+                          std::uint32_t i, std::uint32_t* out) {
 #if defined(SPHLAB_SIMD_LANES_AVX512)
   using D = simd::Double8;
   const D xi = D::broadcast(x[i]), yi = D::broadcast(y[i]), zi = D::broadcast(z[i]);
@@ -92,8 +96,9 @@ std::uint32_t* scan_range(const double* x, const double* y, const double* z, con
   const simd::Index8 self = simd::Index8::broadcast(i);
   for (std::uint32_t j = begin; j < end; j += 8) {
     const simd::Mask valid = simd::first_lanes(end - j);
-    const D dx = D::load(valid, x + j) - xi, dy = D::load(valid, y + j) - yi;
-    const D dz = D::load(valid, z + j) - zi;
+    const D dx = boundary.component(D::load(valid, x + j) - xi, 0);
+    const D dy = boundary.component(D::load(valid, y + j) - yi, 1);
+    const D dz = boundary.component(D::load(valid, z + j) - zi, 2);
     const D d2 = fma(dx, dx, fma(dy, dy, dz * dz));
     const D hij = max(hi, D::load(valid, h + j));
     const simd::Index8 index = simd::Index8::sequence(j);
@@ -103,7 +108,8 @@ std::uint32_t* scan_range(const double* x, const double* y, const double* z, con
   }
 #else
   for (std::uint32_t j = begin; j < end; ++j) {
-    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+    const double dx = boundary.component(x[j] - x[i], 0), dy = boundary.component(y[j] - y[i], 1);
+    const double dz = boundary.component(z[j] - z[i], 2);
     const double hij = std::max(h[i], h[j]);
     if (dx * dx + dy * dy + dz * dz <= hij * hij && j != i) *out++ = j;
   }
@@ -111,11 +117,32 @@ std::uint32_t* scan_range(const double* x, const double* y, const double* z, con
   return out;
 }
 
+// Squared distance between two boxes, and from a point to a box, through `boundary`: in a
+// periodic box the smallest over the images, a lower bound of every pair's minimum-image
+// distance, so no cell holding a neighbour is passed over. Open space gives the octree's own.
+template <class Boundary>
+double box_distance2(const Boundary& boundary, const Vec3& a_min, const Vec3& a_max,
+                     const Vec3& b_min, const Vec3& b_max) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double gap = boundary.gap(a_min[k], a_max[k], b_min[k], b_max[k], k);
+    d2 += gap * gap;
+  }
+  return d2;
+}
+template <class Boundary>
+double point_box_distance2(const Boundary& boundary, const Vec3& p, const Vec3& b_min,
+                           const Vec3& b_max) {
+  return box_distance2(boundary, p, p, b_min, b_max);
+}
+
 }  // namespace
 
-void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
-                     std::span<const double> smoothing_length, NeighbourLists& out,
-                     const ActiveSet* active) {
+template <class Boundary>
+void NeighbourLists::search(const Boundary& boundary, const Octree& tree,
+                            std::span<const Vec3> positions,
+                            std::span<const double> smoothing_length, NeighbourLists& out,
+                            const ActiveSet* active) {
   const std::size_t n = positions.size();
   // Room for about the last search's lists in every pool before starting: a pool that grows
   // mid-search copies what it holds (most of a hundred megabytes at 1e6 particles).
@@ -174,7 +201,8 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
         stack.pop_back();
         const auto& node = nodes[b];
         const double reach = std::max(h_max[a], h_max[b]);
-        if (box_distance2(cell.box_min, cell.box_max, node.box_min, node.box_max) > reach * reach)
+        if (box_distance2(boundary, cell.box_min, cell.box_max, node.box_min, node.box_max) >
+            reach * reach)
           continue;
         if (is_search_cell(node)) {
           candidates.push_back(b);
@@ -195,8 +223,9 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
         for (const std::uint32_t b : candidates) {
           const auto& node = nodes[b];
           const double reach = std::max(hi, h_max[b]);
-          if (point_box_distance2(xi, node.box_min, node.box_max) > reach * reach) continue;
-          last = scan_range(x, y, z, h, node.begin, node.end, i, last);
+          if (point_box_distance2(boundary, xi, node.box_min, node.box_max) > reach * reach)
+            continue;
+          last = scan_range(boundary, x, y, z, h, node.begin, node.end, i, last);
         }
         out.count_[i] = static_cast<std::uint32_t>(last - first);
         used += out.count_[i];
@@ -209,16 +238,27 @@ void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
     out.start_[i] = out.pools_[pool_of[i]].data.get() + offset[i];
 }
 
+void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
+                     std::span<const double> smoothing_length, NeighbourLists& out,
+                     const ActiveSet* active, const Domain& domain) {
+  with_boundary(domain, [&](const auto& boundary) {
+    NeighbourLists::search(boundary, tree, positions, smoothing_length, out, active);
+  });
+}
+
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(
-    std::span<const Vec3> positions, std::span<const double> smoothing_length) {
+    std::span<const Vec3> positions, std::span<const double> smoothing_length,
+    const Domain& domain) {
   const std::size_t n = positions.size();
   std::vector<std::vector<std::uint32_t>> lists(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
-      const double hij = std::max(smoothing_length[i], smoothing_length[j]);
-      if (i != j && (positions[j] - positions[i]).squaredNorm() <= hij * hij)
-        lists[i].push_back(static_cast<std::uint32_t>(j));
-    }
+  with_boundary(domain, [&](const auto& boundary) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        const double hij = std::max(smoothing_length[i], smoothing_length[j]);
+        if (i != j && boundary.separation(positions[j] - positions[i]).squaredNorm() <= hij * hij)
+          lists[i].push_back(static_cast<std::uint32_t>(j));
+      }
+  });
   return lists;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/core/active_set.hpp"
+#include "sim/core/domain.hpp"
 #include "sim/core/vec.hpp"
 #include "sim/tree/octree.hpp"
 
@@ -21,7 +22,12 @@ class NeighbourLists {
 
  private:
   friend void find_neighbours(const Octree&, std::span<const Vec3>, std::span<const double>,
-                              NeighbourLists&, const ActiveSet*);
+                              NeighbourLists&, const ActiveSet*, const Domain&);
+  // The search, with separations taken through an OpenSpace or a PeriodicBox.
+  template <class Boundary>
+  static void search(const Boundary& boundary, const Octree& tree, std::span<const Vec3> positions,
+                     std::span<const double> smoothing_length, NeighbourLists& out,
+                     const ActiveSet* active);
   // One per thread, kept between calls; grown without zero-filling (every entry read is
   // written first), since clearing ~10^8 indices each step would cost more than the search.
   struct Pool {
@@ -42,13 +48,17 @@ class NeighbourLists {
 // Every pair with |r_ij| <= max(h_i, h_j) (thesis eq. 51: the symmetric support), found by
 // walking the octree once per search cell (the largest cells of at most 64 particles). Arrays
 // in the tree's (Morton) order. With `active`, only the active particles get lists (of active
-// and inactive neighbours alike); the others' are empty.
+// and inactive neighbours alike); the others' are empty. In a periodic domain r_ij is the
+// minimum image and the cells' distances are taken across the faces (sim/core/domain.hpp);
+// positions must lie in the box and every h at most Domain::max_support(), so that each
+// neighbour is listed once.
 void find_neighbours(const Octree& tree, std::span<const Vec3> positions,
                      std::span<const double> smoothing_length, NeighbourLists& out,
-                     const ActiveSet* active = nullptr);
+                     const ActiveSet* active = nullptr, const Domain& domain = {});
 
-// The O(N^2) reference the tree search is tested against.
+// The O(N^2) reference the tree search is tested against (minimum images in a periodic domain).
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(
-    std::span<const Vec3> positions, std::span<const double> smoothing_length);
+    std::span<const Vec3> positions, std::span<const double> smoothing_length,
+    const Domain& domain = {});
 
 }  // namespace sphlab::tree

@@ -17,6 +17,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_nature.cpp
     test_simd.cpp
     test_hydro_lanes.cpp
+    test_periodic.cpp
     test_initial_conditions.cpp
     test_scene.cpp
   LIBS sphlab_sim GSL::gsl)
@@ -40,10 +41,11 @@ sphlab_test(test_frame_view LABEL unit
   SOURCES test_frame_view.cpp
   LIBS sphlab_frame_views)
 
-# The gravity, neighbour and hydro-lane tests once more, against the portable lanes (sim/CMakeLists.txt),
+# The gravity, neighbour, hydro-lane and periodic-box tests once more, against the portable lanes (sim/CMakeLists.txt),
 # named portable/<test> so that ctest and its reports tell them from test_sim_unit's.
 if(TARGET sphlab_lanes_portable)
-  add_executable(test_sim_portable test_gravity.cpp test_neighbours.cpp test_hydro_lanes.cpp)
+  add_executable(test_sim_portable test_gravity.cpp test_neighbours.cpp test_hydro_lanes.cpp
+                 test_periodic.cpp)
   target_link_libraries(test_sim_portable PRIVATE sphlab_lanes_portable GTest::gtest_main)
   gtest_discover_tests(test_sim_portable TEST_PREFIX portable/
     PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

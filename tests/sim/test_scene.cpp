@@ -20,6 +20,43 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path roche_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "roche.toml";
+const fs::path giant_impact_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "giant_impact.toml";
+
+// A gas sphere of radius 1 (km) in a periodic box, without gravity, as a periodic scene must be.
+const std::string periodic_scene = R"(title = "a sphere in a periodic box"
+centre_of_mass_frame = false
+[units]
+length = "km"
+mass = "kg"
+time = "s"
+velocity = "km/s"
+[time]
+end = 0.05
+[output]
+interval = 0.01
+snapshots = false
+frame_data = false
+[resolution]
+particles = 600
+width = 64
+height = 64
+[physics.gravity]
+enabled = false
+[physics.eos]
+type = "isothermal"
+sound_speed = 300.0
+[integrator]
+type = "leapfrog"
+[domain]
+periodic = true
+box = [4, 3, 5]
+[bodies.gas]
+kind = "gas"
+mass = 1e9
+radius = 1.0
+relax = false
+velocity = [0.5, 0, 0]
+)";
 
 std::string read(const fs::path& file) {
   std::ifstream in(file);
@@ -157,6 +194,37 @@ TEST_F(BadScene, UnknownKernelsAreRefusedNamingTheAllowedOnes) {
                  {"unknown key 'physics.kernels.pressure'"});
 }
 
+TEST_F(BadScene, PeriodicDomainsWithGravityOrPointMassesAreRefused) {
+  // No Ewald summation: gravity in a periodic box is refused before anything runs.
+  expect_refused(roche_scene, "--set domain.periodic=true --set domain.box=[1e5,1e5,1e5]",
+                 {"roche.toml", "domain.periodic", "Ewald", "physics.gravity.enabled = false"});
+  expect_refused(roche_scene,
+                 "--set domain.periodic=true --set domain.box=[1e5,1e5,1e5] "
+                 "--set physics.gravity.enabled=false",
+                 {"domain.periodic", "point mass 'earth'", "bodies.earth"});
+  expect_refused(giant_impact_scene,
+                 "--set domain.periodic=true --set domain.box=[1e6,1e6,1e6] "
+                 "--set physics.gravity.enabled=false",
+                 {"giant_impact.toml", "domain.periodic", "collision"});
+}
+
+TEST_F(BadScene, PeriodicBoxesMustBeGivenAndHoldTheirBodies) {
+  const fs::path file = folder_ / "periodic.toml";
+  std::ofstream(file) << periodic_scene;
+  expect_refused(file, "--set domain.box=[4,0,5]",
+                 {"periodic.toml", "domain.box", "expected three side lengths > 0"});
+  expect_refused(file, "--set domain.box=[4,-3,5]", {"domain.box", "> 0"});
+  expect_refused(file, "--set domain.box=[4,3]", {"domain.box", "expected an array of three numbers"});
+  expect_refused(file, "--set domain.box=[1.5,3,5]",
+                 {"domain.box", "body 'gas'", "does not fit inside the box"});
+  expect_refused(file, "--set domain.origin=[0,0,0]", {"domain.box", "does not fit"});
+  expect_refused(file, "--set domain.periodic=yes", {"domain.periodic", "expected true or false"});
+  expect_refused(file, "--set domain.shape=cube", {"unknown key 'domain.shape'"});
+  const fs::path no_box = folder_ / "no_box.toml";
+  std::ofstream(no_box) << std::regex_replace(periodic_scene, std::regex("box = \\[4, 3, 5\\]\n"), "");
+  expect_refused(no_box, "", {"no_box.toml", "domain.box", "missing", "periodic = true"});
+}
+
 TEST_F(BadScene, LongValuesAreCutShortInTheMessage) {
   // A value of any length is repeated only as far as it helps to recognise it: the line still
   // names the file, the key and what was expected.
@@ -244,6 +312,51 @@ TEST(Scene, KernelsAreTheScenesChoiceAndThesisPairByDefault) {
   const Scene one = load_scene(roche_scene, {"physics.kernels.gradient=wendland_c2"});
   EXPECT_EQ(one.physics.hydro.kernels.density, KernelName::poly6);
   EXPECT_EQ(one.physics.hydro.kernels.gradient, KernelName::wendland_c2);
+}
+
+TEST(Scene, DomainIsOpenSpaceUnlessTheSceneMakesItPeriodic) {
+  EXPECT_FALSE(load_scene(roche_scene, {}).physics.domain.periodic);
+  const Scene centred = load_scene_text("periodic.toml", periodic_scene, {});
+  const Domain& d = centred.physics.domain;
+  EXPECT_TRUE(d.periodic);
+  EXPECT_EQ(d.box, Vec3(4e3, 3e3, 5e3));        // km in the file, metres inside
+  EXPECT_EQ(d.origin, Vec3(-2e3, -1.5e3, -2.5e3));  // centred on the scene's origin by default
+  const Scene cornered = load_scene_text(
+      "periodic.toml", periodic_scene,
+      {"domain.origin=[-1.5, -1.25, 0]", "bodies.gas.position=[0.5, 0.25, 3]"});
+  EXPECT_EQ(cornered.physics.domain.origin, Vec3(-1.5e3, -1.25e3, 0));
+  // Without periodic = true the box is read (and checked) but nothing is periodic.
+  const Scene off = load_scene_text("periodic.toml", periodic_scene, {"domain.periodic=false"});
+  EXPECT_FALSE(off.physics.domain.periodic);
+}
+
+TEST(Scene, APeriodicSceneRunsInsideItsBox) {
+  // The sphere (radius 1 km, centred) drifts at 0.5 km/s towards the +x face at 2 km and
+  // expands at its 0.3 km/s sound speed; in 3 s its front crosses the face and comes back in
+  // at -2 km. Every particle stays in the box, and with no gravity and pair terms antisymmetric
+  // across the faces the momentum stays the drift's, M v, to round-off.
+  const Scene scene = load_scene_text("periodic.toml", periodic_scene, {});
+  InitialState state = build_initial_state(scene, [](const std::string&) {});
+  EXPECT_EQ(state.physics.domain.box, scene.physics.domain.box);
+  Simulation sim(state.physics, std::move(state.gas), std::move(state.points));
+  sim.initialise(false);
+  const Diagnostics start = sim.diagnostics();
+  const double drift = 500.0 * 1e9;  // M v, kg m/s
+  EXPECT_NEAR(start.momentum.x(), drift, 1e-12 * drift);
+  while (sim.time() < 3.0) sim.step(3.0 - sim.time());
+  EXPECT_GT(sim.steps(), 2);
+  const Domain& d = sim.config().domain;
+  for (const Vec3& x : sim.gas().position)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(x[k], d.origin[k]);
+      ASSERT_LE(x[k], d.origin[k] + d.box[k]);
+    }
+  std::size_t crossed = 0;
+  for (const Vec3& x : sim.gas().position) crossed += x.x() < -1.5e3;
+  EXPECT_GT(crossed, 10u);
+  const Diagnostics end = sim.diagnostics();
+  EXPECT_LE((end.momentum - start.momentum).norm(), 1e-12 * drift);
+  for (double h : sim.gas().smoothing_length) ASSERT_LE(h, d.max_support());
 }
 
 TEST(Scene, UnitsAreConvertedToSI) {
