@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "sim/io/export.hpp"
+#include "sim/io/hdf5.hpp"
 #include "sim/io/snapshot.hpp"
 #include "sim/io/snapshot_series.hpp"
 #include "sim/scene/scene.hpp"
@@ -122,6 +123,45 @@ TEST(Snapshot, HoldsTheSimulationStateInsideItsBox) {
   EXPECT_EQ(std::ldexp(1.0, std::ilogb(h)), h) << "the half box is a power of two";
   EXPECT_EQ(s.points.id[0], 1000u) << "point ids start at the run's base";
   EXPECT_EQ(s.time, sim.time());
+}
+
+TEST(Snapshot, APeriodicRunRecordsItsBox) {
+  // A sphere drifting in a periodic box (no gravity, as a periodic domain must be): the
+  // snapshot's box is the domain's, Shift moves its lowest corner to 0, every coordinate lies
+  // in [0, BoxSize], and /RuntimePars says periodic, as SWIFT's readers look for it.
+  ic::SphereSpec sphere;
+  sphere.particles = 300;
+  sphere.mass = 1e20;
+  sphere.radius = 1e6;
+  Particles gas = ic::lattice_sphere(sphere);
+  for (auto& v : gas.velocity) v = Vec3(3e3, 0, 0);
+  PhysicsConfig physics;
+  physics.gravity.enabled = false;
+  physics.eos = eos::Isothermal{300};
+  physics.domain = {.periodic = true, .origin = Vec3(-1.1e6, -2e6, -1.5e6), .box = Vec3(2.5e6, 4e6, 3e6)};
+  Simulation sim(physics, std::move(gas), {});
+  sim.initialise();
+  while (sim.time() < 400.0) sim.step(400.0 - sim.time());  // 1.2e6 m to +x: across 1.4e6 m
+  std::size_t wrapped = 0;  // came back in at the -x face: the sphere spanned [-1e6, 1e6]
+  for (const Vec3& x : sim.gas().position) wrapped += x.x() < -0.3e6;
+  EXPECT_GT(wrapped, 10u);
+  const Snapshot s = take_snapshot(sim, example_run());
+  EXPECT_TRUE(s.periodic);
+  EXPECT_EQ(s.box_size, physics.domain.box);
+  EXPECT_EQ(s.shift, -physics.domain.origin);
+  for (const Vec3& x : s.gas.position)
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(x[k], 0.0);
+      ASSERT_LE(x[k], s.box_size[k] * (1 + 1e-15));
+    }
+  ScratchFolder folder;
+  write_snapshot(folder / "periodic.hdf5", s);
+  write_snapshot(folder / "open.hdf5", example_snapshot());
+  const hdf5::Reader periodic(folder / "periodic.hdf5"), open(folder / "open.hdf5");
+  EXPECT_EQ(periodic.scalar_attribute<std::int32_t>("/RuntimePars", "PeriodicBoundariesOn"), 1);
+  EXPECT_EQ(open.scalar_attribute<std::int32_t>("/RuntimePars", "PeriodicBoundariesOn"), 0);
+  EXPECT_EQ(periodic.attribute<double>("/Header", "BoxSize", 3),
+            (std::vector<double>{2.5e6, 4e6, 3e6}));
 }
 
 TEST(Snapshot, EqualStatesGiveByteIdenticalFiles) {
