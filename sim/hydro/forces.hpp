@@ -115,8 +115,8 @@ struct PairTermLanes {
   simd::Double8 ax, ay, az, energy_rate, divergence, mu;
 };
 template <class GradientKernel, class Boundary = OpenSpace>
-inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j,
-                                     const Viscosity& visc, const Boundary& boundary = {}) {
+inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j, const Viscosity& visc,
+                                     const Boundary& boundary = {}) {
   using D = simd::Double8;
   const D rx = boundary.component(i.x - j.x, 0), ry = boundary.component(i.y - j.y, 1);
   const D rz = boundary.component(i.z - j.z, 2);

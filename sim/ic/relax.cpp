@@ -44,7 +44,7 @@ RelaxReport relax_body(Particles& body, PhysicsConfig physics, double radius,
   physics.damping_time = settings.damping_dynamical_times * report.dynamical_time;
   physics.gravity.enabled = true;
   physics.sinks.enabled = false;  // a body settling into equilibrium must not collapse into sinks
-  physics.domain = {};  // a body settles alone, in open space, under its own gravity
+  physics.domain = {};            // a body settles alone, in open space, under its own gravity
   // Every particle settles: global steps, so that each step's diagnostics are exact.
   if (auto* leapfrog = std::get_if<LeapfrogIntegrator>(&physics.integrator)) leapfrog->block = false;
 

@@ -133,8 +133,8 @@ void write(KeyWriter& w, const Domain& d) {
   SPHLAB_KEY(periodic), SPHLAB_KEY(origin), SPHLAB_KEY(box);
 }
 void write(KeyWriter& w, const PhysicsConfig& p) {
-  const auto& [hydro, eos, gravity, integrator, timestep, sinks, domain, leaf_size,
-               damping_time] = p;
+  const auto& [hydro, eos, gravity, integrator, timestep, sinks, domain, leaf_size, damping_time] =
+      p;
   SPHLAB_KEY(hydro), SPHLAB_KEY(eos), SPHLAB_KEY(gravity), SPHLAB_KEY(integrator),
       SPHLAB_KEY(timestep), SPHLAB_KEY(sinks), SPHLAB_KEY(domain), SPHLAB_KEY(leaf_size),
       SPHLAB_KEY(damping_time);

@@ -66,7 +66,7 @@ struct Snapshot {
   // In a periodic domain, the box itself, and the shift that puts its lowest corner at 0.
   Vec3 box_size = Vec3::Ones();
   Vec3 shift = Vec3::Zero();
-  bool periodic = false;  // written, as SWIFT does, to /RuntimePars/PeriodicBoundariesOn
+  bool periodic = false;   // written, as SWIFT does, to /RuntimePars/PeriodicBoundariesOn
   std::string run_name;    // the scene's title
   std::string scene_file;  // as given to sphlab run
   std::string scene_toml;  // the resolved scene: every key after --set

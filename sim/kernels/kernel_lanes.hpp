@@ -119,8 +119,8 @@ struct Lanes<WendlandC2> {
     const D u = sqrt(r2) / h;
     const D d = D::broadcast(1.0) - u;
     const D h2 = h * h;
-    return zero_unless(less(r2, h2), D::broadcast(-20.0 * WendlandC2::normalisation) * d * d * d /
-                                         (h2 * h2 * h));
+    return zero_unless(less(r2, h2),
+                       D::broadcast(-20.0 * WendlandC2::normalisation) * d * d * d / (h2 * h2 * h));
   }
 };
 
@@ -134,8 +134,7 @@ struct Lanes<WendlandC4> {
     const D d = D::broadcast(1.0) - u;
     const D d3 = d * d * d;
     const D h3 = h * h * h;
-    const D shape =
-        D::broadcast(1.0) + u * (D::broadcast(6.0) + u * D::broadcast(35.0 / 3.0));
+    const D shape = D::broadcast(1.0) + u * (D::broadcast(6.0) + u * D::broadcast(35.0 / 3.0));
     return zero_unless(less(r2, h * h),
                        D::broadcast(WendlandC4::normalisation) * d3 * d3 * shape / h3);
   }
@@ -144,9 +143,9 @@ struct Lanes<WendlandC4> {
     const D d = D::broadcast(1.0) - u;
     const D d2 = d * d;
     const D h2 = h * h;
-    return zero_unless(less(r2, h2),
-                       D::broadcast(-(56.0 / 3.0) * WendlandC4::normalisation) * d2 * d2 * d *
-                           (D::broadcast(1.0) + D::broadcast(5.0) * u) / (h2 * h2 * h));
+    return zero_unless(less(r2, h2), D::broadcast(-(56.0 / 3.0) * WendlandC4::normalisation) * d2 *
+                                         d2 * d * (D::broadcast(1.0) + D::broadcast(5.0) * u) /
+                                         (h2 * h2 * h));
   }
 };
 

@@ -484,8 +484,9 @@ void read_domain(TableReader domain, Scene& s) {
   d.box = box * u.length;
   d.origin = origin * u.length;
   if (!domain.has("box"))
-    domain.fail("box", fmt::format("missing; expected three side lengths > 0 ({}) for periodic = true",
-                                   u.length_name));
+    domain.fail("box",
+                fmt::format("missing; expected three side lengths > 0 ({}) for periodic = true",
+                            u.length_name));
   if (!d.box.allFinite()) domain.fail("box", "expected sides that are finite in metres");
   if (!d.origin.allFinite()) domain.fail("origin", "expected a corner that is finite in metres");
   if (s.physics.gravity.enabled)
@@ -500,16 +501,18 @@ void read_domain(TableReader domain, Scene& s) {
                                           b.name, b.name));
     const Vec3 low = b.position.array() - b.radius, high = b.position.array() + b.radius;
     if ((low.array() < d.origin.array()).any() || (high.array() > (d.origin + d.box).array()).any())
-      domain.fail("box", fmt::format("body '{}' (centre [{:g}, {:g}, {:g}], radius {:g} {}) "
-                                     "does not fit inside the box [{:g}, {:g}, {:g}] + "
-                                     "[{:g}, {:g}, {:g}]",
-                                     b.name, b.position.x() / u.length, b.position.y() / u.length,
-                                     b.position.z() / u.length, b.radius / u.length, u.length_name,
-                                     origin.x(), origin.y(), origin.z(), box.x(), box.y(), box.z()));
+      domain.fail("box",
+                  fmt::format("body '{}' (centre [{:g}, {:g}, {:g}], radius {:g} {}) "
+                              "does not fit inside the box [{:g}, {:g}, {:g}] + "
+                              "[{:g}, {:g}, {:g}]",
+                              b.name, b.position.x() / u.length, b.position.y() / u.length,
+                              b.position.z() / u.length, b.radius / u.length, u.length_name,
+                              origin.x(), origin.y(), origin.z(), box.x(), box.y(), box.z()));
   }
   if (s.collision)
-    domain.fail("periodic", "a collision course is set by a two-body orbit under gravity, which "
-                            "a periodic box cannot have: remove [collision]");
+    domain.fail("periodic",
+                "a collision course is set by a two-body orbit under gravity, which "
+                "a periodic box cannot have: remove [collision]");
   domain.finish();
 }
 

@@ -138,7 +138,8 @@ TEST(Snapshot, APeriodicRunRecordsItsBox) {
   PhysicsConfig physics;
   physics.gravity.enabled = false;
   physics.eos = eos::Isothermal{300};
-  physics.domain = {.periodic = true, .origin = Vec3(-1.1e6, -2e6, -1.5e6), .box = Vec3(2.5e6, 4e6, 3e6)};
+  physics.domain = {
+      .periodic = true, .origin = Vec3(-1.1e6, -2e6, -1.5e6), .box = Vec3(2.5e6, 4e6, 3e6)};
   Simulation sim(physics, std::move(gas), {});
   sim.initialise();
   while (sim.time() < 400.0) sim.step(400.0 - sim.time());  // 1.2e6 m to +x: across 1.4e6 m

@@ -182,8 +182,10 @@ void expect_lanes_equal_scalar() {
         const double w = Kernel::value(r2[l], h), g = Kernel::gradient_factor(r2[l], h);
         const double edge =
             cancels_squares<Kernel> && r2[l] < h * h ? 1 + 3 * h * h / (h * h - r2[l]) : 1.0;
-        ASSERT_NEAR(value[l], w, 16 * ulp * edge * std::abs(w)) << Kernel::name << " r2=" << r2[l] << " h=" << h;
-        ASSERT_NEAR(gradient[l], g, 16 * ulp * edge * std::abs(g)) << Kernel::name << " r2=" << r2[l] << " h=" << h;
+        ASSERT_NEAR(value[l], w, 16 * ulp * edge * std::abs(w))
+            << Kernel::name << " r2=" << r2[l] << " h=" << h;
+        ASSERT_NEAR(gradient[l], g, 16 * ulp * edge * std::abs(g))
+            << Kernel::name << " r2=" << r2[l] << " h=" << h;
         ++compared;
       }
     }

@@ -67,9 +67,12 @@ Particles periodic_cloud(const Domain& box, std::size_t n, std::uint64_t seed, d
       // axis at random: corners and edges come out where two or three axes are so placed.
       for (int k = 0; k < 3; ++k) {
         const double where = uniform(random);
-        if (where < 0.2) unit[k] = 0.0;
-        else if (where < 0.4) unit[k] = 1e-12;
-        else if (where < 0.6) unit[k] = 1.0 - 1e-12;
+        if (where < 0.2)
+          unit[k] = 0.0;
+        else if (where < 0.4)
+          unit[k] = 1e-12;
+        else if (where < 0.6)
+          unit[k] = 1.0 - 1e-12;
       }
     }
     p.position[i] = box.origin + unit.cwiseProduct(box.box);
@@ -83,7 +86,8 @@ Particles periodic_cloud(const Domain& box, std::size_t n, std::uint64_t seed, d
 // face (which would make the periodic test trivial).
 std::size_t open_pairs(const Particles& p) {
   std::size_t total = 0;
-  for (const auto& list : brute_force_neighbours(p.position, p.smoothing_length)) total += list.size();
+  for (const auto& list : brute_force_neighbours(p.position, p.smoothing_length))
+    total += list.size();
   return total;
 }
 
@@ -131,8 +135,12 @@ TEST(Periodic, WrappedCoordinatesLieInTheBoxAndInsideOnesKeepTheirBits) {
   box.periodic = true;
   box.origin = Vec3(-0.5, 10.0, -3.0);
   box.box = Vec3(1.0, 0.3, 7.0);
-  std::vector<Vec3> x = {Vec3(-0.5, 10.0, -3.0),  Vec3(0.5, 10.3, 4.0),  Vec3(-0.5 - 1e-17, 10.3 + 1e-15, 3.999),
-                         Vec3(12.25, -4.0, 1e3), Vec3(-7.0, 10.1, -3.0 - 1e-300), Vec3(0.1, 10.2, 0.0)};
+  std::vector<Vec3> x = {Vec3(-0.5, 10.0, -3.0),
+                         Vec3(0.5, 10.3, 4.0),
+                         Vec3(-0.5 - 1e-17, 10.3 + 1e-15, 3.999),
+                         Vec3(12.25, -4.0, 1e3),
+                         Vec3(-7.0, 10.1, -3.0 - 1e-300),
+                         Vec3(0.1, 10.2, 0.0)};
   const Vec3 inside = x.back();
   wrap_into(box, x);
   for (const Vec3& v : x)

@@ -76,10 +76,9 @@ double acceleration_scale(const Particles& p, const tree::NeighbourLists& lists,
                           const hydro::Viscosity& visc, const Boundary& boundary) {
   double scale = 0;
   for (const std::uint32_t j : lists.of(i))
-    scale += p.mass[j] *
-             hydro::pair_terms<GradientKernel>(hydro::side_of(p, i), hydro::side_of(p, j), visc,
-                                               boundary)
-                 .acceleration.norm();
+    scale += p.mass[j] * hydro::pair_terms<GradientKernel>(hydro::side_of(p, i),
+                                                           hydro::side_of(p, j), visc, boundary)
+                             .acceleration.norm();
   return scale;
 }
 
@@ -87,7 +86,7 @@ struct Stillness {
   double density_spread = 0;  // max |rho_i / rho_mean - 1|
   double acceleration = 0;    // max |a_i| / sum_j m_j |a_ij|
   double corner_acceleration = 0;
-  bool heating_zero = true;   // du/dt and div v exactly 0 (no particle moves)
+  bool heating_zero = true;  // du/dt and div v exactly 0 (no particle moves)
 };
 
 template <class DensityKernel, class GradientKernel, class Boundary>
@@ -107,8 +106,8 @@ Stillness stillness(const Lattice& l, const Boundary& boundary) {
     s.acceleration = std::max(s.acceleration, ratio);
     if (std::find(l.corners.begin(), l.corners.end(), i) != l.corners.end())
       s.corner_acceleration = std::max(s.corner_acceleration, ratio);
-    s.heating_zero = s.heating_zero && p.internal_energy_rate[i] == 0 &&
-                     p.velocity_divergence[i] == 0;
+    s.heating_zero =
+        s.heating_zero && p.internal_energy_rate[i] == 0 && p.velocity_divergence[i] == 0;
   }
   return s;
 }
@@ -133,8 +132,7 @@ void expect_still_with_every_gradient_kernel(const Lattice& lattice) {
     kernels::with_kernel(gradient, [&]<class GradientKernel>(GradientKernel) {
       const Stillness s =
           stillness<DensityKernel, GradientKernel>(lattice, PeriodicBox(lattice.domain));
-      const std::string pair =
-          std::string(DensityKernel::name) + " + " + GradientKernel::name;
+      const std::string pair = std::string(DensityKernel::name) + " + " + GradientKernel::name;
       EXPECT_LE(s.density_spread, lattice_round_off) << pair;
       EXPECT_LE(s.acceleration, lattice_round_off) << pair;
       EXPECT_TRUE(s.heating_zero) << pair;
@@ -187,8 +185,8 @@ TEST(Periodic, PairForcesAcrossTheFacesConserveMomentum) {
   Particles p;
   p.resize(3000);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.position[i] = box.origin + Vec3(uniform(random), uniform(random), uniform(random))
-                                     .cwiseProduct(box.box);
+    p.position[i] =
+        box.origin + Vec3(uniform(random), uniform(random), uniform(random)).cwiseProduct(box.box);
     p.velocity[i] = Vec3(gaussian(random), gaussian(random), gaussian(random));
     p.mass[i] = 1.0 / 3000;
     p.smoothing_length[i] = 0.1 * (1 + uniform(random));
@@ -210,7 +208,8 @@ TEST(Periodic, PairForcesAcrossTheFacesConserveMomentum) {
         momentum_rate += p.mass[i] * p.acceleration[i];
         scale += p.mass[i] * p.acceleration[i].norm();
         // Kinetic and internal energy change by the same pair terms with opposite signs.
-        energy_rate += p.mass[i] * (p.internal_energy_rate[i] + p.velocity[i].dot(p.acceleration[i]));
+        energy_rate +=
+            p.mass[i] * (p.internal_energy_rate[i] + p.velocity[i].dot(p.acceleration[i]));
         for (const std::uint32_t j : lists.of(i)) {
           const hydro::PairTerms t = hydro::pair_terms<GradientKernel>(
               hydro::side_of(p, i), hydro::side_of(p, j), hydro::Viscosity{}, boundary);

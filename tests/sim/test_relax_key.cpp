@@ -54,11 +54,14 @@ TEST(RelaxationKey, EveryInputOfTheRelaxationChangesTheKey) {
       {"wendland gradient kernel",
        [](Inputs& i) { i.physics.hydro.kernels.gradient = kernels::KernelName::wendland_c4; }},
       {"eos law", [](Inputs& i) { i.physics.eos = eos::Isothermal{300}; }},
-      {"eos parameter", [](Inputs& i) { std::get<eos::Barotropic>(i.physics.eos).gamma = 5.0 / 3; }},
+      {"eos parameter",
+       [](Inputs& i) { std::get<eos::Barotropic>(i.physics.eos).gamma = 5.0 / 3; }},
       {"gravity", [](Inputs& i) { i.physics.gravity.enabled = false; }},
       {"gravity method", [](Inputs& i) { i.physics.gravity.method = gravity::FmmSettings{}; }},
       {"theta",
-       [](Inputs& i) { std::get<gravity::BarnesHutSettings>(i.physics.gravity.method).theta = 0.7; }},
+       [](Inputs& i) {
+         std::get<gravity::BarnesHutSettings>(i.physics.gravity.method).theta = 0.7;
+       }},
       {"quadrupole",
        [](Inputs& i) {
          std::get<gravity::BarnesHutSettings>(i.physics.gravity.method).quadrupole = false;

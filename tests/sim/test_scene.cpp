@@ -214,14 +214,16 @@ TEST_F(BadScene, PeriodicBoxesMustBeGivenAndHoldTheirBodies) {
   expect_refused(file, "--set domain.box=[4,0,5]",
                  {"periodic.toml", "domain.box", "expected three side lengths > 0"});
   expect_refused(file, "--set domain.box=[4,-3,5]", {"domain.box", "> 0"});
-  expect_refused(file, "--set domain.box=[4,3]", {"domain.box", "expected an array of three numbers"});
+  expect_refused(file, "--set domain.box=[4,3]",
+                 {"domain.box", "expected an array of three numbers"});
   expect_refused(file, "--set domain.box=[1.5,3,5]",
                  {"domain.box", "body 'gas'", "does not fit inside the box"});
   expect_refused(file, "--set domain.origin=[0,0,0]", {"domain.box", "does not fit"});
   expect_refused(file, "--set domain.periodic=yes", {"domain.periodic", "expected true or false"});
   expect_refused(file, "--set domain.shape=cube", {"unknown key 'domain.shape'"});
   const fs::path no_box = folder_ / "no_box.toml";
-  std::ofstream(no_box) << std::regex_replace(periodic_scene, std::regex("box = \\[4, 3, 5\\]\n"), "");
+  std::ofstream(no_box) << std::regex_replace(periodic_scene, std::regex("box = \\[4, 3, 5\\]\n"),
+                                              "");
   expect_refused(no_box, "", {"no_box.toml", "domain.box", "missing", "periodic = true"});
 }
 
@@ -295,12 +297,11 @@ TEST(Scene, KernelsAreTheScenesChoiceAndThesisPairByDefault) {
   const Scene defaults = load_scene(roche_scene, {});  // names no kernels
   EXPECT_EQ(defaults.physics.hydro.kernels.density, KernelName::poly6);
   EXPECT_EQ(defaults.physics.hydro.kernels.gradient, KernelName::spiky);
-  const std::pair<const char*, KernelName> every[] = {
-      {"poly6", KernelName::poly6},
-      {"spiky", KernelName::spiky},
-      {"cubic_spline", KernelName::cubic_spline},
-      {"wendland_c2", KernelName::wendland_c2},
-      {"wendland_c4", KernelName::wendland_c4}};
+  const std::pair<const char*, KernelName> every[] = {{"poly6", KernelName::poly6},
+                                                      {"spiky", KernelName::spiky},
+                                                      {"cubic_spline", KernelName::cubic_spline},
+                                                      {"wendland_c2", KernelName::wendland_c2},
+                                                      {"wendland_c4", KernelName::wendland_c4}};
   for (const auto& [name, kernel] : every) {
     const Scene chosen = load_scene(roche_scene, {std::string("physics.kernels.density=") + name,
                                                   std::string("physics.kernels.gradient=") + name});
@@ -319,11 +320,11 @@ TEST(Scene, DomainIsOpenSpaceUnlessTheSceneMakesItPeriodic) {
   const Scene centred = load_scene_text("periodic.toml", periodic_scene, {});
   const Domain& d = centred.physics.domain;
   EXPECT_TRUE(d.periodic);
-  EXPECT_EQ(d.box, Vec3(4e3, 3e3, 5e3));        // km in the file, metres inside
+  EXPECT_EQ(d.box, Vec3(4e3, 3e3, 5e3));            // km in the file, metres inside
   EXPECT_EQ(d.origin, Vec3(-2e3, -1.5e3, -2.5e3));  // centred on the scene's origin by default
-  const Scene cornered = load_scene_text(
-      "periodic.toml", periodic_scene,
-      {"domain.origin=[-1.5, -1.25, 0]", "bodies.gas.position=[0.5, 0.25, 3]"});
+  const Scene cornered =
+      load_scene_text("periodic.toml", periodic_scene,
+                      {"domain.origin=[-1.5, -1.25, 0]", "bodies.gas.position=[0.5, 0.25, 3]"});
   EXPECT_EQ(cornered.physics.domain.origin, Vec3(-1.5e3, -1.25e3, 0));
   // Without periodic = true the box is read (and checked) but nothing is periodic.
   const Scene off = load_scene_text("periodic.toml", periodic_scene, {"domain.periodic=false"});
@@ -333,30 +334,37 @@ TEST(Scene, DomainIsOpenSpaceUnlessTheSceneMakesItPeriodic) {
 TEST(Scene, APeriodicSceneRunsInsideItsBox) {
   // The sphere (radius 1 km, centred) drifts at 0.5 km/s towards the +x face at 2 km and
   // expands at its 0.3 km/s sound speed; in 3 s its front crosses the face and comes back in
-  // at -2 km. Every particle stays in the box, and with no gravity and pair terms antisymmetric
-  // across the faces the momentum stays the drift's, M v, to round-off.
-  const Scene scene = load_scene_text("periodic.toml", periodic_scene, {});
-  InitialState state = build_initial_state(scene, [](const std::string&) {});
-  EXPECT_EQ(state.physics.domain.box, scene.physics.domain.box);
-  Simulation sim(state.physics, std::move(state.gas), std::move(state.points));
-  sim.initialise(false);
-  const Diagnostics start = sim.diagnostics();
-  const double drift = 500.0 * 1e9;  // M v, kg m/s
-  EXPECT_NEAR(start.momentum.x(), drift, 1e-12 * drift);
-  while (sim.time() < 3.0) sim.step(3.0 - sim.time());
-  EXPECT_GT(sim.steps(), 2);
-  const Domain& d = sim.config().domain;
-  for (const Vec3& x : sim.gas().position)
-    for (int k = 0; k < 3; ++k) {
-      ASSERT_GE(x[k], d.origin[k]);
-      ASSERT_LE(x[k], d.origin[k] + d.box[k]);
-    }
-  std::size_t crossed = 0;
-  for (const Vec3& x : sim.gas().position) crossed += x.x() < -1.5e3;
-  EXPECT_GT(crossed, 10u);
-  const Diagnostics end = sim.diagnostics();
-  EXPECT_LE((end.momentum - start.momentum).norm(), 1e-12 * drift);
-  for (double h : sim.gas().smoothing_length) ASSERT_LE(h, d.max_support());
+  // at -2 km. Every particle stays in the box, with each integrator (block steps too, where a
+  // woken particle's shortened step moves it after its drift). With global steps, no gravity
+  // and pair terms antisymmetric across the faces, the momentum stays the drift's, M v, to
+  // round-off (block steps kick neighbours at different times, so theirs is not exact).
+  for (const std::string integrator : {"leapfrog", "beeman", "block"}) {
+    std::vector<std::string> sets = {"integrator.type=" + integrator};
+    if (integrator == "block") sets = {"integrator.type=leapfrog", "integrator.block=true"};
+    const Scene scene = load_scene_text("periodic.toml", periodic_scene, sets);
+    InitialState state = build_initial_state(scene, [](const std::string&) {});
+    EXPECT_EQ(state.physics.domain.box, scene.physics.domain.box);
+    Simulation sim(state.physics, std::move(state.gas), std::move(state.points));
+    sim.initialise(false);
+    const Diagnostics start = sim.diagnostics();
+    const double drift = 500.0 * 1e9;  // M v, kg m/s
+    EXPECT_NEAR(start.momentum.x(), drift, 1e-12 * drift);
+    while (sim.time() < 3.0) sim.step(3.0 - sim.time());
+    EXPECT_GT(sim.steps(), 2) << integrator;
+    const Domain& d = sim.config().domain;
+    for (const Vec3& x : sim.gas().position)
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_GE(x[k], d.origin[k]) << integrator;
+        ASSERT_LE(x[k], d.origin[k] + d.box[k]) << integrator;
+      }
+    std::size_t crossed = 0;
+    for (const Vec3& x : sim.gas().position) crossed += x.x() < -1.5e3;
+    EXPECT_GT(crossed, 10u) << integrator;
+    const Diagnostics end = sim.diagnostics();
+    if (integrator != "block")
+      EXPECT_LE((end.momentum - start.momentum).norm(), 1e-12 * drift) << integrator;
+    for (double h : sim.gas().smoothing_length) ASSERT_LE(h, d.max_support()) << integrator;
+  }
 }
 
 TEST(Scene, UnitsAreConvertedToSI) {

@@ -281,8 +281,12 @@ report::Case kernel_case(const Context& context) {
       "How far the SPH gradient of a linear field is from exact on a lattice. Spiky's is 3.7 % "
       "short at 57 neighbours: the thesis's pressure force is that much too weak, which is why "
       "its relaxed polytropes sit slightly too compact (polytrope_equilibrium)."};
-  report::Chart shape_chart{"Kernel shapes (support radius h = 1)", "r / h", "W h^3, h^4 dW/dr",
-                            false, false, {},
+  report::Chart shape_chart{"Kernel shapes (support radius h = 1)",
+                            "r / h",
+                            "W h^3, h^4 dW/dr",
+                            false,
+                            false,
+                            {},
                             "The five kernels and their radial derivatives: the slopes of all "
                             "but spiky vanish at r = 0, spiky's does not (thesis §3.5.2); at "
                             "equal support the Wendland kernels are more centrally concentrated "
