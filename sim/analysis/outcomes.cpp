@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "sim/analytic/roche.hpp"
 
 namespace sphlab::analysis {
 
@@ -20,14 +23,20 @@ double potential_at(const Vec3& x, const std::vector<Vec3>& source_position,
   return -G * sum;
 }
 
-}  // namespace
+// The self-bound set of `body`'s gas by iterative unbinding (see bound_mass in the header).
+struct BoundSet {
+  std::vector<std::size_t> members;
+  double mass = 0;
+  int iterations = 0;
+  Vec3 centre_velocity = Vec3::Zero();
+};
 
-BoundMass bound_mass(const State& state, std::uint16_t body) {
+BoundSet bound_set(const State& state, std::uint16_t body) {
   std::vector<std::size_t> members;
   for (std::size_t i = 0; i < state.position.size(); ++i)
     if (state.body[i] == body) members.push_back(i);
   const double eps2 = state.softening * state.softening;
-  BoundMass result;
+  BoundSet result;
   // Passes until no particle leaves; each pass removes at least one particle or stops, so at
   // most members.size() passes, and in practice a handful.
   while (!members.empty()) {
@@ -56,9 +65,52 @@ BoundMass bound_mass(const State& state, std::uint16_t body) {
     members = std::move(bound);
     if (converged) {
       result.mass = total;
-      result.particles = members.size();
       result.centre_velocity = v_cm;
       break;
+    }
+  }
+  result.members = std::move(members);
+  return result;
+}
+
+}  // namespace
+
+BoundMass bound_mass(const State& state, std::uint16_t body) {
+  const BoundSet set = bound_set(state, body);
+  return {.mass = set.mass, .particles = set.members.size(), .iterations = set.iterations,
+          .centre_velocity = set.centre_velocity};
+}
+
+OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body) {
+  const BoundSet planet = bound_set(state, planet_body);
+  OrbitingMass result;
+  if (planet.members.empty()) return result;
+  Vec3 centre = Vec3::Zero();
+  for (std::size_t i : planet.members) centre += state.mass[i] * state.position[i];
+  centre /= planet.mass;
+  std::vector<std::pair<double, double>> distance_and_mass;
+  distance_and_mass.reserve(planet.members.size());
+  for (std::size_t i : planet.members)
+    distance_and_mass.emplace_back((state.position[i] - centre).norm(), state.mass[i]);
+  std::sort(distance_and_mass.begin(), distance_and_mass.end());
+  double enclosed = 0;
+  for (const auto& [distance, mass] : distance_and_mass) {
+    enclosed += mass;
+    result.planet_radius = distance;
+    if (enclosed >= 0.95 * planet.mass) break;
+  }
+  result.planet_mass = planet.mass;
+  result.roche_limit =
+      analytic::roche_coefficient(analytic::RocheSatellite::fluid) * result.planet_radius;
+  const double eps2 = state.softening * state.softening;
+  for (std::size_t i = 0; i < state.position.size(); ++i) {
+    const double r2 = (state.position[i] - centre).squaredNorm();
+    if (r2 <= result.roche_limit * result.roche_limit) continue;
+    const double energy = 0.5 * (state.velocity[i] - planet.centre_velocity).squaredNorm() -
+                          state.G * planet.mass / std::sqrt(r2 + eps2);
+    if (energy < 0) {
+      result.mass += state.mass[i];
+      ++result.particles;
     }
   }
   return result;

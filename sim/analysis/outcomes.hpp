@@ -45,6 +45,24 @@ struct BoundMass {
 // Removal is one-way, as in SUBFIND and the giant-impact literature (Canup 2004).
 BoundMass bound_mass(const State& state, std::uint16_t body);
 
+// The gas in orbit about a planet beyond its fluid Roche limit: what can gather into a moon
+// (the giant impact's orbiting clump and the outer disc, Canup 2004) rather than fall back or
+// be torn apart. The planet is the self-bound set of `planet_body` (bound_mass above); its
+// radius R_p encloses 95 % of that mass about its centre of mass, so that a thin disc of its own
+// material does not inflate it; the Roche limit is the fluid one of a satellite as dense as the
+// planet, 2.44 R_p (sim/analytic/roche.hpp). Counted is every gas particle, of any body, farther
+// than the limit from the planet's centre whose two-body energy with the planet is negative,
+//   (1/2) |v - v_p|^2 - G M_p / sqrt(r^2 + eps^2) < 0.
+// A merged impactor lies inside R_p and counts nothing; ejecta that escape count nothing.
+struct OrbitingMass {
+  double mass = 0;  // kg
+  std::size_t particles = 0;
+  double planet_mass = 0;    // kg
+  double planet_radius = 0;  // m
+  double roche_limit = 0;    // m
+};
+OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body);
+
 // Gas whose energy in the centre-of-mass frame of everything (gas and point masses) is positive,
 // (1/2) m |v - v_cm|^2 + m phi(r) > 0, with phi from all the gas and point masses: the mass that
 // leaves the system for good.

@@ -13,8 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-UNITS = {"bound_fraction": "", "bound_mass": "kg", "escaping_mass": "kg", "sink_mass": "kg",
-         "sinks": "", "central_density": "kg/m³"}
+UNITS = {"bound_fraction": "", "bound_mass": "kg", "orbiting_mass": "kg", "roche_limit": "m",
+         "escaping_mass": "kg", "sink_mass": "kg", "sinks": "", "central_density": "kg/m³"}
 
 
 def number(value):

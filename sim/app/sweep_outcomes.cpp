@@ -88,6 +88,14 @@ nlohmann::json measure_member(const fs::path& run_folder) {
     outcomes["bound_fraction"] = bound.mass / body->mass;
     outcomes["bound_mass"] = bound.mass;
   }
+  if (!want.orbited_body.empty()) {
+    const auto body = std::find_if(scene.bodies.begin(), scene.bodies.end(),
+                                   [&](const BodySpec& b) { return b.name == want.orbited_body; });
+    const auto index = static_cast<std::uint16_t>(body - scene.bodies.begin());
+    const analysis::OrbitingMass orbiting = analysis::orbiting_mass(state, index);
+    outcomes["orbiting_mass"] = orbiting.mass;
+    outcomes["roche_limit"] = orbiting.roche_limit;
+  }
   if (want.escaping_mass) outcomes["escaping_mass"] = analysis::escaping_mass(state);
   if (want.sink_mass) {
     const analysis::SinkMass sinks = analysis::sink_mass(state);

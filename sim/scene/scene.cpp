@@ -456,6 +456,14 @@ OutcomeSpec read_outcomes(TableReader outcomes, const Scene& s) {
         return b.name == o.bound_body && b.kind == BodySpec::Kind::gas;
       }))
     outcomes.fail("bound_mass", fmt::format("expected the name of a gas body, got \"{}\"", o.bound_body));
+  o.orbited_body = outcomes.text("orbiting_mass", "");
+  if (!o.orbited_body.empty() &&
+      std::none_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
+        return b.name == o.orbited_body && b.kind == BodySpec::Kind::gas;
+      }))
+    outcomes.fail("orbiting_mass",
+                  fmt::format("expected the name of the gas body that is the planet, got \"{}\"",
+                              o.orbited_body));
   o.escaping_mass = outcomes.boolean("escaping_mass", false);
   o.sink_mass = outcomes.boolean("sink_mass", false);
   o.central_density = outcomes.boolean("central_density", false);

@@ -93,6 +93,7 @@ struct RenderSpec {
 // What a sweep measures on each member's final snapshot (the [outcomes] table; sim/analysis).
 struct OutcomeSpec {
   std::string bound_body;  // the self-bound mass of this gas body; empty: not measured
+  std::string orbited_body;  // the gas orbiting this planet beyond its Roche limit; empty: not
   bool escaping_mass = false;    // gas unbound from the whole system
   bool sink_mass = false;        // mass and number of sinks
   bool central_density = false;  // the largest gas density

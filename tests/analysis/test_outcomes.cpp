@@ -66,6 +66,46 @@ TEST(Outcomes, BoundMassKeepsTheClumpAndDropsTheFastParticles) {
   EXPECT_NEAR(escaping_mass(s), 200 * M / 800, 1e-9 * M);
 }
 
+// A cold Earth-like planet (body 0) and a moon-sized clump (body 1), each a uniform sphere: the
+// clump's orbit decides whether it is counted as orbiting beyond the Roche limit.
+class OrbitingMassOf : public ::testing::Test {
+ protected:
+  static constexpr double M = 6e24, R = 6.4e6, m = 7e22, r = 1.7e6;
+  // The state with the clump's centre at `distance` from the planet's, moving at `speed`
+  // (perpendicular to the line between them).
+  State with_clump(double distance, double speed) const {
+    std::mt19937_64 rng(3);
+    State s;
+    s.G = G;
+    s.softening = 0.05 * r;
+    add_sphere(s, 2000, M, R, Vec3::Zero(), Vec3::Zero(), 0.01 * std::sqrt(G * M / R), 0, rng);
+    add_sphere(s, 200, m, r, Vec3(distance, 0, 0), Vec3(0, speed, 0), 0, 1, rng);
+    return s;
+  }
+  double circular(double distance) const { return std::sqrt(G * M / distance); }
+};
+
+TEST_F(OrbitingMassOf, AClumpOnACircularOrbitBeyondTheRocheLimit) {
+  // 7 planet radii, the distance of the default giant impact's clump at 1e4 s.
+  const OrbitingMass o = orbiting_mass(with_clump(7 * R, circular(7 * R)), 0);
+  // The 95 % radius of a uniform sphere is 0.95^(1/3) R = 0.983 R, to the sampling's scatter
+  // of the outermost particles (2000 of them: about a percent).
+  EXPECT_NEAR(o.planet_radius, std::cbrt(0.95) * R, 0.02 * R);
+  EXPECT_NEAR(o.roche_limit, 2.44 * o.planet_radius, 0.01 * o.planet_radius);
+  EXPECT_NEAR(o.planet_mass, M, 1e-9 * M);
+  EXPECT_EQ(o.particles, 200u);
+  EXPECT_NEAR(o.mass, m, 1e-9 * m);
+}
+
+TEST_F(OrbitingMassOf, NothingWhenTheClumpHasMergedFallsWithinTheLimitOrEscapes) {
+  // Merged: the clump's matter inside the planet.
+  EXPECT_EQ(orbiting_mass(with_clump(0.5 * R, 0), 0).particles, 0u);
+  // In orbit, but inside the Roche limit (2.4 R): tidal disruption's ground, not a moon's.
+  EXPECT_EQ(orbiting_mass(with_clump(1.8 * R, circular(1.8 * R)), 0).particles, 0u);
+  // Beyond the limit at twice the escape speed sqrt(2 G M / d): it leaves.
+  EXPECT_EQ(orbiting_mass(with_clump(7 * R, 2 * std::sqrt(2.0) * circular(7 * R)), 0).particles, 0u);
+}
+
 TEST(Outcomes, HotCloudHasNoBoundMass) {
   std::mt19937_64 rng(11);
   State s;
