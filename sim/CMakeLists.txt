@@ -41,6 +41,7 @@ add_library(sphlab_sim STATIC
   integrators/beeman.cpp
   integrators/leapfrog.cpp
   ic/sphere.cpp
+  ic/region.cpp
   ic/relax.cpp
   ic/distributions.cpp
   ic/collision.cpp

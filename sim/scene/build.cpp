@@ -8,6 +8,7 @@
 #include "common/stopwatch.hpp"
 #include "sim/ic/cloud.hpp"
 #include "sim/ic/collision.hpp"
+#include "sim/ic/region.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/ic/relax_cache.hpp"
 #include "sim/ic/relax_key.hpp"
@@ -30,10 +31,14 @@ constexpr double relax_progress_seconds = 2;
 double softening_length(const Scene& scene) {
   double h_sum = 0;
   std::size_t count = 0;
+  const double neighbours = scene.physics.hydro.smoothing.target_neighbours;
   for (const auto& b : scene.bodies) {
-    if (b.kind != BodySpec::Kind::gas) continue;
-    const double h0 = b.radius * std::cbrt(scene.physics.hydro.smoothing.target_neighbours /
-                                           static_cast<double>(b.particles));
+    if (b.kind == BodySpec::Kind::point_mass) continue;
+    // A sphere's lattice spacing (ic::lattice_sphere) or a region's (ic::fill_region).
+    const double h0 =
+        b.kind == BodySpec::Kind::region
+            ? std::cbrt(3 * neighbours * scene.particle_mass / (4 * constants::pi * b.region.density))
+            : b.radius * std::cbrt(neighbours / static_cast<double>(b.particles));
     h_sum += h0 * static_cast<double>(b.particles);
     count += b.particles;
   }
@@ -118,6 +123,23 @@ InitialState build_initial_state(const Scene& scene,
       point.fixed = spec.fixed;
       point.body = body_id;
       state.points.push_back(point);
+      continue;
+    }
+    if (spec.kind == BodySpec::Kind::region) {
+      ic::RegionSpec region = spec.region;
+      region.body = body_id;
+      Particles gas = ic::fill_region(region, scene.particle_mass,
+                                      scene.physics.hydro.smoothing.target_neighbours);
+      const ic::LatticeFit fit = ic::fit_lattice(region, scene.particle_mass);
+      const double unit = scene.units.length;
+      log(fmt::format("{}: {} particles on a {} lattice of {} x {} x {} cells of {:.4g} x {:.4g} "
+                      "x {:.4g} {}, density {:.6g} kg/m^3 (asked {:.6g})",
+                      spec.name, gas.size(),
+                      region.lattice == ic::Lattice::cubic ? "cubic" : "fcc", fit.cells[0],
+                      fit.cells[1], fit.cells[2], fit.cell_side.x() / unit,
+                      fit.cell_side.y() / unit, fit.cell_side.z() / unit, scene.units.length_name,
+                      fit.realised_density(scene.particle_mass), region.density));
+      state.gas.append(gas);
       continue;
     }
     // Relaxed as relax_body relaxes every body, alone in open space, so that a periodic scene

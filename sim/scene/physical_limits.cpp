@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/constants.hpp"
 #include "sim/scene/scene_error.hpp"
 
 namespace sphlab {
@@ -69,6 +70,19 @@ void check_physical_limits(const Scene& s) {
     check.length(key + ".position", b.position.norm());
     check.speed(key + ".velocity", b.velocity.norm());
     check.length(key + ".softening", b.softening);
+    if (b.kind == BodySpec::Kind::region && s.physics.hydro.enabled) {
+      // A region's starting smoothing length (ic::fill_region) against h_max, as for a sphere.
+      const double h0 = std::cbrt(3 * smoothing.target_neighbours * s.particle_mass /
+                                  (4 * constants::pi * b.region.density));
+      if (smoothing.h_max > 0 && h0 > smoothing.h_max)
+        throw SceneError(fmt::format(
+            "{}: physics.sph.h_max = {:.6g} {} is below the smoothing length region {} needs at "
+            "its density and the scene's particle mass ({:.3g} {}): its particles would find no "
+            "neighbours; raise h_max or resolution.particles",
+            s.file.string(), smoothing.h_max / u.length, u.length_name, key, h0 / u.length,
+            u.length_name));
+      continue;
+    }
     if (b.kind != BodySpec::Kind::gas || !s.physics.hydro.enabled || b.particles == 0) continue;
     // The lattice's smoothing length at the target neighbour number (ic::lattice_sphere):
     // outside [h_min, h_max] no particle of the body finds its neighbours.

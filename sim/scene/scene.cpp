@@ -97,17 +97,67 @@ eos::EquationOfState read_eos(TableReader eos_table, const std::vector<BodySpec>
   return law;
 }
 
+// A region of the periodic box (kind = "region"): its corners, lattice, density, thermal state
+// and velocity field. The pressure is kept aside in `pressure` until the EOS is read
+// (resolve_region_energies); all are in the scene's units: density mass / length^3, specific
+// internal energy velocity^2, pressure density x velocity^2.
+void read_region(TableReader& body, BodySpec& b, const Units& u) {
+  ic::RegionSpec& r = b.region;
+  for (const char* corner : {"min", "max"})
+    if (!body.has(corner)) {
+      body.vector3(corner, Vec3::Zero());  // noted in the schema before the refusal
+      body.fail(corner, fmt::format("missing; expected the region's {} corner, three numbers ({})",
+                                    std::string_view(corner) == "min" ? "lowest" : "highest",
+                                    u.length_name));
+    }
+  r.lower = body.vector3("min", Vec3::Zero()) * u.length;
+  r.upper = body.vector3("max", Vec3::Zero()) * u.length;
+  if (!(r.upper.array() > r.lower.array()).all())
+    body.fail("max", "expected a corner above min on every axis");
+  if (!r.lower.allFinite() || !r.upper.allFinite())
+    body.fail("max", "expected corners that are finite in metres");
+  using ic::Lattice;
+  r.lattice = body.choice<Lattice>("lattice", Lattice::cubic,
+                                   {{"cubic", Lattice::cubic}, {"fcc", Lattice::fcc}});
+  const double density_unit = u.mass / std::pow(u.length, 3);
+  r.density = body.required_number("density", Range::positive()) * density_unit;
+  if (body.has("pressure") && body.has("internal_energy"))
+    body.fail("internal_energy", "expected either pressure or internal_energy, not both");
+  if (body.has("pressure"))
+    b.pressure = body.number("pressure", 0, Range::positive()) * density_unit * u.velocity * u.velocity;
+  if (body.has("internal_energy"))
+    r.internal_energy = body.number("internal_energy", 0, Range::positive()) * u.velocity * u.velocity;
+  enum class Field { uniform };
+  switch (body.choice<Field>("velocity_field", Field::uniform, {{"uniform", Field::uniform}})) {
+    case Field::uniform:
+      r.velocity = ic::UniformVelocity{body.vector3("velocity", Vec3::Zero()) * u.velocity};
+      break;
+  }
+  b.velocity = ic::velocity_at(r.velocity, 0.5 * (r.lower + r.upper));
+  b.position = 0.5 * (r.lower + r.upper);
+  b.mass = r.density * (r.upper - r.lower).prod();
+  if (!(b.mass > 0) || !std::isfinite(b.mass))
+    body.fail("density", "expected a region whose mass (density times volume) is finite and > 0");
+  b.relax = false;  // a lattice is already in equilibrium
+}
+
 BodySpec read_body(TableReader body, const std::string& name, const Units& u) {
   BodySpec b;
   b.name = name;
   using Kind = BodySpec::Kind;
-  b.kind = body.choice<Kind>("kind", Kind::gas,
-                             {{"gas", Kind::gas}, {"point_mass", Kind::point_mass}});
-  b.mass = body.required_number("mass", Range::positive()) * u.mass;
-  b.radius = body.required_number("radius", Range::positive()) * u.length;
-  b.position = body.vector3("position", Vec3::Zero()) * u.length;
-  b.velocity = body.vector3("velocity", Vec3::Zero()) * u.velocity;
-  if (body.has("circular_orbit_around")) b.circular_orbit_around = body.text("circular_orbit_around", "");
+  b.kind = body.choice<Kind>(
+      "kind", Kind::gas,
+      {{"gas", Kind::gas}, {"point_mass", Kind::point_mass}, {"region", Kind::region}});
+  if (b.kind == Kind::region) {
+    read_region(body, b, u);
+  } else {
+    b.mass = body.required_number("mass", Range::positive()) * u.mass;
+    b.radius = body.required_number("radius", Range::positive()) * u.length;
+    b.position = body.vector3("position", Vec3::Zero()) * u.length;
+    b.velocity = body.vector3("velocity", Vec3::Zero()) * u.velocity;
+    if (body.has("circular_orbit_around"))
+      b.circular_orbit_around = body.text("circular_orbit_around", "");
+  }
   const Vec3 colour = body.vector3("colour", Vec3::Ones());
   if ((colour.array() < 0).any() || (colour.array() > 1).any())
     body.fail("colour", "expected three numbers in [0, 1]");
@@ -123,7 +173,7 @@ BodySpec read_body(TableReader body, const std::string& name, const Units& u) {
         body.number("relax_kinetic_ratio", b.relax_settings.kinetic_ratio, Range::positive());
     b.turbulence = body.number("turbulence", 0, Range::non_negative());
     b.rotation = body.number("rotation", 0, {0, 0.5, false, true});
-  } else {
+  } else if (b.kind == BodySpec::Kind::point_mass) {
     b.fixed = body.boolean("fixed", false);
     b.absorbs = body.boolean("absorbs", true);
     b.softening = body.number("softening", 0, Range::non_negative()) * u.length;
@@ -132,26 +182,133 @@ BodySpec read_body(TableReader body, const std::string& name, const Units& u) {
   return b;
 }
 
-// Shares the total particle count among the gas bodies by mass, so all particles weigh the same.
-void share_particles(std::vector<BodySpec>& bodies, std::size_t total, TableReader& resolution) {
-  double gas_mass = 0;
+bool holds_gas(const BodySpec& b) {
+  return b.kind == BodySpec::Kind::gas || b.kind == BodySpec::Kind::region;
+}
+
+// Shares the total particle count among the gas bodies and regions by mass, so all particles
+// weigh the same, m = gas mass / total: a sphere gets its share (the rounding going to the
+// largest sphere), a region what its lattice holds at m (ic::fit_lattice), so that the scene's
+// total becomes the realised one.
+void share_particles(Scene& s, TableReader& resolution) {
+  std::vector<BodySpec>& bodies = s.bodies;
+  const std::size_t total = s.particles;
+  double gas_mass = 0, sphere_mass = 0;
   std::size_t gas_bodies = 0;
   for (const auto& b : bodies)
-    if (b.kind == BodySpec::Kind::gas) {
+    if (holds_gas(b)) {
       gas_mass += b.mass;
+      if (b.kind == BodySpec::Kind::gas) sphere_mass += b.mass;
       ++gas_bodies;
     }
   if (gas_bodies > total)
     resolution.fail("particles", fmt::format("expected at least one particle per gas body ({})", gas_bodies));
-  std::size_t given = 0;
+  s.particle_mass = gas_mass / static_cast<double>(total);
+  const auto sphere_total =
+      static_cast<std::size_t>(std::llround(static_cast<double>(total) * sphere_mass / gas_mass));
+  std::size_t given = 0, realised = 0;
   BodySpec* largest = nullptr;
   for (auto& b : bodies) {
+    if (b.kind == BodySpec::Kind::region) {
+      const double side = ic::ideal_cell_side(b.region.lattice, s.particle_mass, b.region.density);
+      const Vec3 extent = b.region.upper - b.region.lower;
+      for (int k = 0; k < 3; ++k)
+        if (extent[k] < 0.5 * side)
+          resolution.fail(
+              "particles",
+              fmt::format("region '{}' (bodies.{}) is {:.3g} {} across on {}, under half its "
+                          "lattice cell ({:.3g} {}) at this particle mass: no lattice plane fits; "
+                          "raise resolution.particles or widen the region",
+                          b.name, b.name, extent[k] / s.units.length, s.units.length_name,
+                          "xyz"[k], side / s.units.length, s.units.length_name));
+      b.particles = ic::fit_lattice(b.region, s.particle_mass).count();
+      realised += b.particles;
+      continue;
+    }
     if (b.kind != BodySpec::Kind::gas) continue;
     b.particles = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(total * b.mass / gas_mass)));
     given += b.particles;
     if (!largest || b.particles > largest->particles) largest = &b;
   }
-  if (largest) largest->particles += total - given;  // rounding goes to the largest body
+  if (largest) largest->particles += sphere_total - given;  // rounding goes to the largest sphere
+  s.particles = realised + (largest ? sphere_total : 0);
+}
+
+// A region's thermal state once the EOS is known: with an ideal gas its pressure or specific
+// internal energy (one of them) sets u, u = P / ((gamma - 1) rho); any other EOS sets the
+// pressure from the density alone (and the run starts u from it), so neither may be given.
+void resolve_region_energies(Scene& s, TableReader& bodies_table) {
+  const auto* ideal = std::get_if<eos::IdealGas>(&s.physics.eos);
+  for (BodySpec& b : s.bodies) {
+    if (b.kind != BodySpec::Kind::region) continue;
+    const bool given = b.pressure || b.region.internal_energy > 0;
+    if (!ideal) {
+      if (given)
+        bodies_table.fail(b.name + (b.pressure ? ".pressure" : ".internal_energy"),
+                          "only an ideal gas takes a region's pressure or internal energy "
+                          "(physics.eos.type = \"ideal_gas\"); this EOS sets the pressure from "
+                          "the density");
+      continue;
+    }
+    if (!given)
+      bodies_table.fail(b.name + ".pressure",
+                        "missing; expected the region's pressure or internal_energy for the ideal "
+                        "gas");
+    if (b.pressure) b.region.internal_energy = *b.pressure / ((ideal->gamma - 1) * b.region.density);
+    if (!std::isfinite(b.region.internal_energy))
+      bodies_table.fail(b.name + ".pressure",
+                        "expected a pressure whose specific internal energy P / ((gamma - 1) rho) "
+                        "is finite");
+  }
+}
+
+// Regions fill a periodic box: each must lie inside it, and no two may overlap (a shared face is
+// allowed), nor a region and a gas sphere (by the sphere's bounding cube); round-off of the
+// scene's unit conversion (a part in 1e12 of the box) is forgiven at the faces.
+void check_regions(const Scene& s, TableReader& bodies_table) {
+  const Domain& d = s.physics.domain;
+  const Units& u = s.units;
+  const auto corner = [&](const Vec3& x) {
+    return fmt::format("[{:g}, {:g}, {:g}]", x.x() / u.length, x.y() / u.length, x.z() / u.length);
+  };
+  const double slack = 1e-12 * d.box.maxCoeff();
+  const auto overlap = [&](const Vec3& lo_a, const Vec3& hi_a, const Vec3& lo_b, const Vec3& hi_b) {
+    for (int k = 0; k < 3; ++k)
+      if (std::min(hi_a[k], hi_b[k]) - std::max(lo_a[k], lo_b[k]) <= slack) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) {
+    const BodySpec& a = s.bodies[i];
+    if (a.kind != BodySpec::Kind::region) continue;
+    const ic::RegionSpec& r = a.region;
+    if (!d.periodic)
+      bodies_table.fail(a.name + ".kind",
+                        "a region fills part of a periodic box: set domain.periodic = true and "
+                        "domain.box");
+    const Vec3 box_high = d.origin + d.box;
+    const bool below = ((r.lower - d.origin).array() < -slack).any();
+    if (below || ((r.upper - box_high).array() > slack).any())
+      bodies_table.fail(a.name + (below ? ".min" : ".max"),
+                        fmt::format("region '{}' ({} to {} {}) is not inside the box ({} to {})",
+                                    a.name, corner(r.lower), corner(r.upper), u.length_name,
+                                    corner(d.origin), corner(box_high)));
+    for (std::size_t j = 0; j < s.bodies.size(); ++j) {
+      const BodySpec& b = s.bodies[j];
+      if (j == i || (b.kind == BodySpec::Kind::region && j < i)) continue;
+      if (b.kind == BodySpec::Kind::region && overlap(r.lower, r.upper, b.region.lower, b.region.upper))
+        bodies_table.fail(b.name + ".min",
+                          fmt::format("region '{}' ({} to {}) overlaps region '{}' ({} to {})",
+                                      b.name, corner(b.region.lower), corner(b.region.upper), a.name,
+                                      corner(r.lower), corner(r.upper)));
+      if (b.kind == BodySpec::Kind::gas &&
+          overlap(r.lower, r.upper, b.position.array() - b.radius, b.position.array() + b.radius))
+        bodies_table.fail(b.name + ".position",
+                          fmt::format("gas body '{}' (centre {}, radius {:g} {}) overlaps region "
+                                      "'{}' ({} to {})",
+                                      b.name, corner(b.position), b.radius / u.length,
+                                      u.length_name, a.name, corner(r.lower), corner(r.upper)));
+    }
+  }
 }
 
 void add_circular_orbits(std::vector<BodySpec>& bodies, TableReader& bodies_table, double G) {
@@ -224,9 +381,9 @@ std::vector<BodySpec> read_bodies(TableReader& bodies_table, const Units& u) {
   for (const auto& name : bodies_table.table_names())
     bodies.push_back(read_body(bodies_table.table(name), name, u));
   bodies_table.finish();
-  if (std::none_of(bodies.begin(), bodies.end(),
-                   [](const BodySpec& b) { return b.kind == BodySpec::Kind::gas; }))
-    bodies_table.fail("", "expected at least one [bodies.NAME] table with kind = \"gas\"");
+  if (std::none_of(bodies.begin(), bodies.end(), holds_gas))
+    bodies_table.fail("", "expected at least one [bodies.NAME] table with kind = \"gas\" or "
+                          "\"region\"");
   return bodies;
 }
 
@@ -373,8 +530,12 @@ CameraSpec read_camera(TableReader camera, const Scene& s) {
   } else {
     // Far enough along +z to see every body whole.
     double extent = 0;
-    for (const auto& b : s.bodies)
-      extent = std::max(extent, (b.position - c.target).norm() + 2 * b.radius);
+    for (const auto& b : s.bodies) {
+      const double reach = b.kind == BodySpec::Kind::region
+                               ? 0.5 * (b.region.upper - b.region.lower).norm()
+                               : 2 * b.radius;
+      extent = std::max(extent, (b.position - c.target).norm() + reach);
+    }
     const double half_fov = 0.5 * c.fov_deg * constants::pi / 180;
     c.position = c.target + Vec3(0, 0, 1.2 * extent / std::tan(half_fov));
   }
@@ -499,6 +660,7 @@ void read_domain(TableReader domain, Scene& s) {
                                           "(bodies.{}): point masses act by gravity, which a "
                                           "periodic box cannot have",
                                           b.name, b.name));
+    if (b.kind == BodySpec::Kind::region) continue;  // check_regions: by its corners
     const Vec3 low = b.position.array() - b.radius, high = b.position.array() + b.radius;
     if ((low.array() < d.origin.array()).any() || (high.array() > (d.origin + d.box).array()).any())
       domain.fail("box",
@@ -545,15 +707,17 @@ Scene scene_from(toml::table root, const std::filesystem::path& file,
   read_resolution(resolution, s);
   TableReader bodies_table = top.table("bodies");
   s.bodies = read_bodies(bodies_table, s.units);
-  share_particles(s.bodies, s.particles, resolution);
+  share_particles(s, resolution);
   resolution.finish();
 
   read_physics(top.table("physics"), s);
+  resolve_region_energies(s, bodies_table);
   read_integrator(top.table("integrator"), s);
   read_sinks(top.table("sinks"), s);
   add_circular_orbits(s.bodies, bodies_table, s.physics.gravity.G);
   if (top.has("collision")) s.collision = read_collision(top.table("collision"), s);
   read_domain(top.table("domain"), s);
+  check_regions(s, bodies_table);
   s.cache_relaxed_bodies = top.boolean("cache_relaxed_bodies", true);
   s.camera = read_camera(top.table("camera"), s);
   read_render(top.table("render"), s);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/core/vec.hpp"
+#include "sim/ic/region.hpp"
 #include "sim/ic/relax.hpp"
 #include "sim/run/config.hpp"
 #include "sim/scene/schema.hpp"
@@ -16,9 +17,10 @@
 
 namespace sphlab {
 
-// One body of a scene: an SPH gas sphere, or a point mass (a planet).
+// One body of a scene: an SPH gas sphere, a point mass (a planet), or a region of a periodic box
+// filled with gas on a lattice (the hydro tests' initial conditions, sim/ic/region.hpp).
 struct BodySpec {
-  enum class Kind { gas, point_mass };
+  enum class Kind { gas, point_mass, region };
   std::string name;
   Kind kind = Kind::gas;
   double mass = 0;    // kg
@@ -38,6 +40,12 @@ struct BodySpec {
   bool fixed = false;
   bool absorbs = true;   // gas reaching its radius is absorbed (it hit the surface)
   double softening = 0;  // m; 0: the gas softening
+  // region: its corners, lattice, density, internal energy (from the scene's pressure or
+  // specific internal energy) and velocity field, in SI. `mass` is its density times its volume
+  // (what the particle count is shared by), `position` its centre, `radius` 0; `particles`
+  // what its lattice holds at the scene's particle mass.
+  ic::RegionSpec region;
+  std::optional<double> pressure;  // Pa, as the scene gave it; in region.internal_energy once read
 };
 
 // Two bodies set on a collision course (overrides their positions and velocities).
@@ -127,7 +135,12 @@ struct Scene {
   // Frame data (sim/io/frame_data): every frame's view, for `sphlab render` to film it again.
   bool frame_data = true;
 
+  // The total particle count: resolution.particles, or, with regions, what their lattices hold
+  // (near it; the gas spheres get their shares of it exactly).
   std::size_t particles = 0;
+  // What every gas particle weighs (kg): the gas mass (bodies' masses, regions' density times
+  // volume) over resolution.particles.
+  double particle_mass = 0;
   int width = 1280, height = 720;
   CameraSpec camera;
   RenderSpec render;

@@ -19,6 +19,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_hydro_lanes.cpp
     test_periodic.cpp
     test_initial_conditions.cpp
+    test_regions.cpp
     test_scene.cpp
   LIBS sphlab_sim GSL::gsl)
 target_compile_definitions(test_sim_unit PRIVATE

@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 
 const fs::path roche_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "roche.toml";
 const fs::path giant_impact_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "giant_impact.toml";
+const fs::path sod_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "tests" / "sod_shock_tube.toml";
 
 // A gas sphere of radius 1 (km) in a periodic box, without gravity, as a periodic scene must be.
 const std::string periodic_scene = R"(title = "a sphere in a periodic box"
@@ -225,6 +226,59 @@ TEST_F(BadScene, PeriodicBoxesMustBeGivenAndHoldTheirBodies) {
   std::ofstream(no_box) << std::regex_replace(periodic_scene, std::regex("box = \\[4, 3, 5\\]\n"),
                                               "");
   expect_refused(no_box, "", {"no_box.toml", "domain.box", "missing", "periodic = true"});
+}
+
+TEST_F(BadScene, RegionsMustLieInsideAPeriodicBoxWithoutOverlapping) {
+  // The shipped tube: dense gas in |x| < 0.5, thin gas out to the box's faces at +-1.5; y and z
+  // span +-0.09375.
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.5,0.09375,0.2]",
+                 {"sod_shock_tube.toml", "bodies.dense.max", "is not inside the box"});
+  expect_refused(sod_scene, "--set bodies.thin_left.min=[-1.6,-0.09375,-0.09375]",
+                 {"bodies.thin_left.min", "region 'thin_left'", "not inside the box"});
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.6,0.09375,0.09375]",
+                 {"bodies.thin_right.min", "overlaps region 'dense'"});
+  expect_refused(sod_scene, "--set domain.periodic=false",
+                 {"bodies.dense.kind", "periodic box", "domain.periodic = true"});
+  expect_refused(sod_scene, "--set bodies.dense.max=[-0.5,0.09375,0.09375]",
+                 {"bodies.dense.max", "above min on every axis"});
+  // A gas sphere in the box may not sit on a region either.
+  const fs::path with_ball = folder_ / "ball.toml";
+  std::ofstream(with_ball) << read(sod_scene)
+                           << "\n[bodies.ball]\nkind = \"gas\"\nmass = 0.001\nradius = 0.05\n"
+                              "relax = false\nposition = [0.4, 0, 0]\n";
+  expect_refused(with_ball, "", {"ball.toml", "bodies.ball.position", "overlaps region 'dense'"});
+}
+
+TEST_F(BadScene, RegionStatesMustBePositiveAndFitTheEos) {
+  expect_refused(sod_scene, "--set bodies.dense.density=0",
+                 {"sod_shock_tube.toml", "bodies.dense.density", "expected a number > 0"});
+  expect_refused(sod_scene, "--set bodies.thin_right.pressure=-0.1",
+                 {"bodies.thin_right.pressure", "expected a number > 0"});
+  expect_refused(sod_scene, "--set bodies.dense.internal_energy=1.5",
+                 {"bodies.dense.internal_energy", "either pressure or internal_energy"});
+  expect_refused(sod_scene, "--set physics.eos.type=isothermal --set physics.eos.sound_speed=1",
+                 {"bodies.dense.pressure", "only an ideal gas"});
+  expect_refused(sod_scene, "--set bodies.dense.lattice=hcp",
+                 {"bodies.dense.lattice", R"(expected one of "cubic", "fcc")"});
+  expect_refused(sod_scene, "--set bodies.dense.velocity_field=gresho",
+                 {"bodies.dense.velocity_field", R"("uniform")"});
+  expect_refused(sod_scene, "--set bodies.dense.mass=1", {"unknown key 'bodies.dense.mass'"});
+  expect_refused(sod_scene, "--set bodies.dense.relax=true", {"unknown key 'bodies.dense.relax'"});
+  const std::string text = read(sod_scene);
+  const auto without = [&](const std::string& line, const std::string& name) {
+    const fs::path file = folder_ / name;
+    std::string edited = text;
+    edited.erase(edited.find(line), line.size());
+    std::ofstream(file) << edited;
+    return file;
+  };
+  expect_refused(without("pressure = 1.0\n", "no_pressure.toml"), "",
+                 {"no_pressure.toml", "bodies.dense.pressure", "missing", "internal_energy"});
+  expect_refused(without("min = [-0.5, -0.09375, -0.09375]\n", "no_min.toml"), "",
+                 {"no_min.toml", "bodies.dense.min", "missing", "lowest corner"});
+  // Too few particles for a lattice plane across the thin gas's 0.1875 (its cell would be 0.49).
+  expect_refused(sod_scene, "--set resolution.particles=3",
+                 {"resolution.particles", "region 'thin_right'", "no lattice plane fits"});
 }
 
 TEST_F(BadScene, LongValuesAreCutShortInTheMessage) {

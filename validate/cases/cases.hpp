@@ -4,8 +4,10 @@
 // value, tolerance and the reason for it, and captioned charts); the settings say at what
 // resolution, with defaults for each tier that registry.cpp uses and tests shrink.
 #include <cstddef>
+#include <string>
 #include <vector>
 
+#include "sim/ic/region.hpp"
 #include "validate/cases/context.hpp"
 #include "validate/report/report.hpp"
 
@@ -95,6 +97,54 @@ struct RocheBisection {
 };
 RocheBisection roche_bisection(Context& context, const RocheSettings& settings, double inside,
                                double outside);
+
+// Sod's shock tube against the exact Riemann solution (sod_case.cpp).
+struct SodMethod {
+  std::string name = "thesis";  // an identifier: check names, the conservation ledger
+  kernels::KernelSelection kernels;  // poly6 / spiky by default
+  double neighbours = 57;
+  ic::Lattice lattice = ic::Lattice::fcc;
+  Integrator integrator = LeapfrogIntegrator{};
+  double courant = 0.3;
+};
+// The thesis's SPH (poly6 / spiky, 57 neighbours, Monaghan viscosity), and the same with the
+// Wendland C4 kernel at 200 neighbours; both on fcc lattices with KDK leapfrog at C = 0.3.
+SodMethod sod_thesis_method();
+SodMethod sod_wendland_method();
+struct SodSettings {
+  // Lattice cells per unit length of the dense gas (even: the thin gas's cells are twice as long).
+  std::vector<int> resolutions = {20, 40, 80};
+  std::vector<SodMethod> methods = {sod_thesis_method()};
+  double gamma = 5.0 / 3.0;
+  double end_time = 0.2;
+  // The full run's studies of where the thesis method fails, none when empty: the resolutions
+  // of its cubic-lattice runs, and the Courant numbers tried with Beeman (largest first) at the
+  // first resolution.
+  std::vector<int> cubic_resolutions;
+  std::vector<double> beeman_courants;
+};
+SodSettings sod_settings(Tier tier);
+// Positions on the folded axis |x| where the density crosses each wave's level.
+struct SodWaves {
+  double shock = 0, contact = 0, fan = 0;
+};
+struct SodRun {
+  int cells = 0;
+  double spacing = 0;  // (m / rho)^(1/3) in the dense gas
+  std::size_t particles = 0;
+  long steps = 0;
+  bool reached_end = false;  // stable to settings.end_time
+  double l1_density = 0, l1_velocity = 0, l1_pressure = 0;
+  SodWaves measured, exact, h_at;  // h_at: the mean support radius at each exact position
+  // conservation_errors' measures from the start to the end, and |M - M_0| / M_0.
+  double energy_error = 0, momentum_error = 0, mass_change = 0;
+  double seconds = 0;
+  std::vector<double> x, density, velocity, pressure;  // every particle, on the folded axis
+};
+// One tube with the method at `cells` to settings.end_time; `record`: into the ledger.
+SodRun sod_tube(Context& context, const SodSettings& settings, const SodMethod& method, int cells,
+                bool record = true);
+report::Case sod_case(Context& context, const SodSettings& settings);
 
 // Speed against accuracy (speed_accuracy.cpp).
 report::Case speed_accuracy_polytrope(Context& context);

@@ -94,6 +94,7 @@ ConservationRecord conservation_record(std::string case_name, std::string run,
   // at theta 0.34) times a small fraction that does not cancel.
   const bool central = !physics.gravity.enabled ||
                        std::holds_alternative<gravity::DirectSettings>(physics.gravity.method);
+  r.angular_momentum_conserved = !physics.domain.periodic;
   r.angular_momentum_bound = central ? 1e-3 : 3e-3;
   r.angular_momentum_reason =
       central ? "central pair forces: only the integrator's O(dt^2) truncation changes L (1e-4 "
@@ -112,7 +113,9 @@ report::Case conservation_case(const Context& context) {
       "Errors are relative, with scales from the start state: energy to E_s = |E_kin| + "
       "|E_int| + |E_pot|, momentum to sqrt(2 M E_s) (the most momentum mass M can carry with "
       "energy E_s), angular momentum to max(sqrt(2 E_s sum m r^2), |L_0|), its bound likewise. "
-      "Bounds follow the methods a run used (direct or fmm gravity: momentum to round-off).";
+      "Bounds follow the methods a run used (direct or fmm gravity: momentum to round-off). "
+      "Runs in a periodic box (the hydro tests) have no angular momentum check: the box has no "
+      "rotational symmetry, so nothing conserves it.";
   for (const ConservationRecord& r : context.ledger()) {
     const std::string prefix = r.case_name + "." + r.run;
     auto add = [&](const char* what, const char* metric, double value, double bound,
@@ -132,8 +135,9 @@ report::Case conservation_case(const Context& context) {
     add("energy", "relative energy error", r.energy_error, r.energy_bound, r.energy_reason);
     add("momentum", "relative momentum error", r.momentum_error, r.momentum_bound,
         r.momentum_reason);
-    add("angular_momentum", "relative angular momentum error", r.angular_momentum_error,
-        r.angular_momentum_bound, r.angular_momentum_reason);
+    if (r.angular_momentum_conserved)
+      add("angular_momentum", "relative angular momentum error", r.angular_momentum_error,
+          r.angular_momentum_bound, r.angular_momentum_reason);
   }
   return c;
 }

@@ -25,6 +25,8 @@ struct ConservationRecord {
   double energy_error = 0, momentum_error = 0, angular_momentum_error = 0;
   double energy_bound = 0, momentum_bound = 0, angular_momentum_bound = 0;
   std::string energy_reason, momentum_reason, angular_momentum_reason;
+  // false in a periodic box, which has no rotational symmetry: no angular momentum check.
+  bool angular_momentum_conserved = true;
 };
 
 // A star built by ic::lattice_sphere with a Lane-Emden profile and relaxed by ic::relax_body,

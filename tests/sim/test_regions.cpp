@@ -1,0 +1,226 @@
+// Box initial conditions (sim/ic/region.hpp, [bodies.NAME] kind = "region"): lattices of
+// equal-mass particles whose spacing sets the density, filling regions of a periodic box.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+
+#include "sim/ic/region.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scene/build.hpp"
+#include "sim/scene/scene.hpp"
+
+namespace sphlab {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path sod_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "tests" / "sod_shock_tube.toml";
+
+// The smallest separation of any two points (brute force; the tests' sets are small).
+double nearest_separation(const std::vector<Vec3>& x) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j) best = std::min(best, (x[i] - x[j]).norm());
+  return best;
+}
+
+ic::RegionSpec region(Vec3 lower, Vec3 upper, double density, ic::Lattice lattice) {
+  ic::RegionSpec r;
+  r.lower = lower;
+  r.upper = upper;
+  r.density = density;
+  r.lattice = lattice;
+  r.internal_energy = 2.5;
+  r.velocity = ic::UniformVelocity{Vec3(0.5, -1, 0)};
+  return r;
+}
+
+TEST(Region, CubicLatticeHasTheSpacingOfItsDensity) {
+  // m = rho a^3: a = 1/16 at rho = 2 for m = 2 / 16^3; the region 1 x 0.5 x 0.25 holds
+  // 16 x 8 x 4 cells exactly, each point half a spacing in from the faces.
+  const double a = 1.0 / 16, rho = 2, m = rho * a * a * a;
+  const ic::RegionSpec r = region(Vec3(-0.5, 0, 1), Vec3(0.5, 0.5, 1.25), rho, ic::Lattice::cubic);
+  const ic::LatticeFit fit = ic::fit_lattice(r, m);
+  EXPECT_EQ(fit.cells, (std::array<std::size_t, 3>{16, 8, 4}));
+  EXPECT_EQ(fit.count(), 512u);
+  const Particles p = ic::fill_region(r, m, 57);
+  ASSERT_EQ(p.size(), 512u);
+  EXPECT_NEAR(nearest_separation(p.position), a, 1e-14);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double cells_in = (p.position[i][k] - r.lower[k]) / a - 0.5;  // an integer
+      ASSERT_NEAR(cells_in, std::round(cells_in), 1e-10);
+      ASSERT_GT(p.position[i][k], r.lower[k]);
+      ASSERT_LT(p.position[i][k], r.upper[k]);
+    }
+    ASSERT_EQ(p.mass[i], m);
+    ASSERT_EQ(p.internal_energy[i], 2.5);
+    ASSERT_EQ(p.velocity[i], Vec3(0.5, -1, 0));
+    ASSERT_EQ(p.id[i], i);
+  }
+  // Its support radius holds 57 neighbours at the lattice's density: 4/3 pi h^3 rho = 57 m.
+  EXPECT_NEAR(4.0 / 3.0 * M_PI * std::pow(p.smoothing_length[0], 3) * rho, 57 * m, 1e-12 * m);
+}
+
+TEST(Region, FccLatticeIsCloseOrdered) {
+  // Four points per cubic cell of side b = (4 m / rho)^(1/3); nearest neighbours b / sqrt(2)
+  // apart (12 of them), the close packing.
+  const double b = 0.125, rho = 1, m = rho * b * b * b / 4;
+  const ic::RegionSpec r = region(Vec3(0, 0, 0), Vec3(0.5, 0.5, 0.75), rho, ic::Lattice::fcc);
+  const ic::LatticeFit fit = ic::fit_lattice(r, m);
+  EXPECT_EQ(fit.cells, (std::array<std::size_t, 3>{4, 4, 6}));
+  const Particles p = ic::fill_region(r, m, 57);
+  ASSERT_EQ(p.size(), 4u * 4 * 4 * 6);
+  EXPECT_NEAR(nearest_separation(p.position), b / std::sqrt(2.0), 1e-14);
+  // An interior point has 12 nearest neighbours.
+  const Vec3 centre(0.25, 0.25, 0.375);
+  const auto inner = std::min_element(p.position.begin(), p.position.end(), [&](const Vec3& x, const Vec3& y) {
+    return (x - centre).norm() < (y - centre).norm();
+  });
+  const auto nearest = std::count_if(p.position.begin(), p.position.end(), [&](const Vec3& x) {
+    const double d = (x - *inner).norm();
+    return d > 0 && d < b / std::sqrt(2.0) * (1 + 1e-9);
+  });
+  EXPECT_EQ(nearest, 12);
+  // The planes normal to each axis sit b/4 from the faces, so that the region's images across
+  // periodic faces continue the lattice (b/2 between planes there as inside).
+  for (int k = 0; k < 3; ++k) {
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const Vec3& x : p.position) {
+      lowest = std::min(lowest, x[k]);
+      highest = std::max(highest, x[k]);
+    }
+    EXPECT_NEAR(lowest - r.lower[k], b / 4, 1e-14) << k;
+    EXPECT_NEAR(r.upper[k] - highest, b / 4, 1e-14) << k;
+  }
+}
+
+TEST(Region, TotalMassIsDensityTimesVolumeWithinTheLatticeRounding) {
+  // Sides that no whole number of ideal cells fits: each axis is rounded to the nearest count
+  // of cells (stretched by at most 1 / (2 cells)), so N m differs from rho V by at most the
+  // product of those stretches.
+  for (const ic::Lattice lattice : {ic::Lattice::cubic, ic::Lattice::fcc})
+    for (const double m : {1e-4, 3.3e-5, 7.7e-6}) {
+      const ic::RegionSpec r = region(Vec3(-0.3, 0.1, 0), Vec3(0.71, 0.43, 0.29), 1.7, lattice);
+      const ic::LatticeFit fit = ic::fit_lattice(r, m);
+      const double side = ic::ideal_cell_side(lattice, m, r.density);
+      double bound = 1;
+      for (int k = 0; k < 3; ++k) {
+        const double ideal = (r.upper[k] - r.lower[k]) / side;
+        EXPECT_LE(std::abs(static_cast<double>(fit.cells[k]) - ideal), 0.5) << k;
+        bound *= 1 + 0.5 / static_cast<double>(fit.cells[k]);
+      }
+      const double volume = (r.upper - r.lower).prod();
+      const Particles p = ic::fill_region(r, m, 57);
+      double mass = 0;
+      for (double mi : p.mass) mass += mi;
+      EXPECT_EQ(p.size(), fit.count());
+      EXPECT_NEAR(fit.realised_density(m), mass / volume, 1e-12 * mass / volume);
+      EXPECT_LE(std::abs(mass / (r.density * volume) - 1), bound - 1)
+          << "m = " << m << ", " << p.size() << " particles";
+    }
+}
+
+TEST(Region, SodSceneHasEqualMassesAcrossItsDensityJump) {
+  // The shipped tube: rho 1 and 0.125 with one particle mass, so the thin gas's lattice spacing
+  // is twice the dense gas's ((m / rho)^(1/3), ratio 8^(1/3)); its 11520 particles fill the
+  // lattices exactly (64 x 12 x 12 and 2 x 32 x 6 x 6), so the densities are exact too.
+  const Scene scene = load_scene(sod_scene, {});
+  ASSERT_EQ(scene.bodies.size(), 3u);
+  EXPECT_EQ(scene.particles, 11520u);
+  EXPECT_NEAR(scene.particle_mass, std::pow(1.0 / 64, 3), 1e-18);
+  std::map<std::string, const BodySpec*> named;
+  for (const BodySpec& b : scene.bodies) {
+    EXPECT_EQ(b.kind, BodySpec::Kind::region);
+    named[b.name] = &b;
+  }
+  const double gamma = std::get<eos::IdealGas>(scene.physics.eos).gamma;
+  EXPECT_DOUBLE_EQ(gamma, 5.0 / 3.0);
+  EXPECT_EQ(named.at("dense")->particles, 9216u);
+  EXPECT_EQ(named.at("thin_right")->particles, 1152u);
+  EXPECT_DOUBLE_EQ(named.at("dense")->region.internal_energy, 1.0 / ((gamma - 1) * 1.0));
+  EXPECT_DOUBLE_EQ(named.at("thin_left")->region.internal_energy, 0.1 / ((gamma - 1) * 0.125));
+
+  const InitialState state = build_initial_state(scene, [](const std::string&) {});
+  ASSERT_EQ(state.gas.size(), 11520u);
+  double mass = 0, expected = 0;
+  for (double m : state.gas.mass) {
+    ASSERT_EQ(m, scene.particle_mass);
+    mass += m;
+  }
+  for (const BodySpec& b : scene.bodies) expected += b.region.density * (b.region.upper - b.region.lower).prod();
+  EXPECT_NEAR(mass, expected, 1e-12 * expected);  // exact lattices: sum rho V to round-off
+  // Spacings: the nearest neighbour of a particle deep in each region.
+  const auto spacing_near = [&](const Vec3& at) {
+    std::vector<Vec3> local;
+    for (const Vec3& x : state.gas.position)
+      if ((x - at).norm() < 0.15) local.push_back(x);
+    return nearest_separation(local);
+  };
+  EXPECT_NEAR(spacing_near(Vec3(0, 0, 0)), 1.0 / 64, 1e-12);
+  EXPECT_NEAR(spacing_near(Vec3(1.0, 0, 0)), 1.0 / 32, 1e-12);
+  EXPECT_NEAR(spacing_near(Vec3(-1.0, 0, 0)), 1.0 / 32, 1e-12);
+}
+
+TEST(Region, TheRunStartsWithTheScenesInternalEnergy) {
+  // An ideal gas's u comes from the scene (P / ((gamma - 1) rho), or internal_energy itself):
+  // Simulation::initialise(true), as `sphlab run` calls it, must keep it (only barotropic EOS
+  // set u from the density), and the pressure the EOS then gives from the SPH density is the
+  // scene's, to the lattice's density error (poly6 on a cubic lattice at 57 neighbours: < 1 %).
+  std::ifstream in(sod_scene);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const bool from_pressure : {true, false}) {
+    // Either the scene's pressure, or the dense gas's pressure replaced by its specific internal
+    // energy u = 2.25 (P = (gamma - 1) rho u = 1.5).
+    std::string edited = text;
+    if (!from_pressure) {
+      const std::string line = "density = 1.0\npressure = 1.0\n";
+      ASSERT_NE(edited.find(line), std::string::npos);
+      edited.replace(edited.find(line), line.size(), "density = 1.0\ninternal_energy = 2.25\n");
+    }
+    const Scene scene = load_scene_text(sod_scene, edited, {});
+    const double gamma = std::get<eos::IdealGas>(scene.physics.eos).gamma;
+    const double dense_u = from_pressure ? 1.0 / (gamma - 1) : 2.25;
+    InitialState state = build_initial_state(scene, [](const std::string&) {});
+    Simulation sim(state.physics, std::move(state.gas), std::move(state.points));
+    sim.initialise(true);
+    const Particles& gas = sim.gas();
+    for (std::size_t i = 0; i < gas.size(); ++i) {
+      const bool dense = std::abs(gas.position[i].x()) < 0.5;
+      const double u = dense ? dense_u : 0.1 / ((gamma - 1) * 0.125);
+      ASSERT_DOUBLE_EQ(gas.internal_energy[i], u) << i;
+      // Away from the interfaces, where the SPH density blends the two states.
+      if (std::abs(std::abs(gas.position[i].x()) - 0.5) > 0.3) {
+        const double pressure = dense ? (gamma - 1) * dense_u : 0.1;
+        ASSERT_NEAR(gas.pressure[i], pressure, 0.01 * pressure) << gas.position[i].transpose();
+      }
+    }
+  }
+}
+
+TEST(Region, AFilledPeriodicBoxStaysStill) {
+  // One region filling the whole box, its lattice stretched to fit (sides not a whole number of
+  // ideal cells): every particle still sees a mirror-symmetric neighbourhood, across the faces
+  // too, so pressure forces cancel to round-off, with either lattice.
+  for (const ic::Lattice lattice : {ic::Lattice::cubic, ic::Lattice::fcc}) {
+    PhysicsConfig physics;
+    physics.gravity.enabled = false;
+    physics.eos = eos::IdealGas{5.0 / 3.0};
+    physics.domain = {.periodic = true, .origin = Vec3(-0.5, -0.3, -0.2), .box = Vec3(1.0, 0.6, 0.4)};
+    ic::RegionSpec r = region(physics.domain.origin, physics.domain.origin + physics.domain.box,
+                              1.0, lattice);
+    r.velocity = ic::UniformVelocity{};
+    Simulation sim(physics, ic::fill_region(r, 1.0 / 2900, 57), {});
+    sim.initialise(true);
+    // The scale of one pressure term, P / (rho h).
+    const double scale = sim.gas().pressure[0] / sim.gas().smoothing_length[0];
+    for (const Vec3& a : sim.gas().acceleration) ASSERT_LE(a.norm(), 1e-10 * scale);
+  }
+}
+
+}  // namespace
+}  // namespace sphlab
