@@ -126,27 +126,30 @@ TEST(Region, TotalMassIsDensityTimesVolumeWithinTheLatticeRounding) {
 }
 
 TEST(Region, SodSceneHasEqualMassesAcrossItsDensityJump) {
-  // The shipped tube: rho 1 and 0.125 with one particle mass, so the thin gas's lattice spacing
-  // is twice the dense gas's ((m / rho)^(1/3), ratio 8^(1/3)); its 11520 particles fill the
-  // lattices exactly (64 x 12 x 12 and 2 x 32 x 6 x 6), so the densities are exact too.
+  // The shipped tube: rho 1 and 0.125 with one particle mass, so the thin gas's fcc cell is
+  // twice the dense gas's ((4 m / rho)^(1/3), ratio 8^(1/3)); its 12800 particles fill the
+  // lattices exactly (40 x 8 x 8 cells and 2 x 20 x 4 x 4, four points each), so the densities
+  // are exact too.
   const Scene scene = load_scene(sod_scene, {});
   ASSERT_EQ(scene.bodies.size(), 3u);
-  EXPECT_EQ(scene.particles, 11520u);
-  EXPECT_NEAR(scene.particle_mass, std::pow(1.0 / 64, 3), 1e-18);
+  EXPECT_EQ(scene.particles, 12800u);
+  const double cell = 1.0 / 40;
+  EXPECT_NEAR(scene.particle_mass, cell * cell * cell / 4, 1e-18);
   std::map<std::string, const BodySpec*> named;
   for (const BodySpec& b : scene.bodies) {
     EXPECT_EQ(b.kind, BodySpec::Kind::region);
+    EXPECT_EQ(b.region.lattice, ic::Lattice::fcc);
     named[b.name] = &b;
   }
   const double gamma = std::get<eos::IdealGas>(scene.physics.eos).gamma;
   EXPECT_DOUBLE_EQ(gamma, 5.0 / 3.0);
-  EXPECT_EQ(named.at("dense")->particles, 9216u);
-  EXPECT_EQ(named.at("thin_right")->particles, 1152u);
+  EXPECT_EQ(named.at("dense")->particles, 10240u);
+  EXPECT_EQ(named.at("thin_right")->particles, 1280u);
   EXPECT_DOUBLE_EQ(named.at("dense")->region.internal_energy, 1.0 / ((gamma - 1) * 1.0));
   EXPECT_DOUBLE_EQ(named.at("thin_left")->region.internal_energy, 0.1 / ((gamma - 1) * 0.125));
 
   const InitialState state = build_initial_state(scene, [](const std::string&) {});
-  ASSERT_EQ(state.gas.size(), 11520u);
+  ASSERT_EQ(state.gas.size(), 12800u);
   double mass = 0, expected = 0;
   for (double m : state.gas.mass) {
     ASSERT_EQ(m, scene.particle_mass);
@@ -154,23 +157,23 @@ TEST(Region, SodSceneHasEqualMassesAcrossItsDensityJump) {
   }
   for (const BodySpec& b : scene.bodies) expected += b.region.density * (b.region.upper - b.region.lower).prod();
   EXPECT_NEAR(mass, expected, 1e-12 * expected);  // exact lattices: sum rho V to round-off
-  // Spacings: the nearest neighbour of a particle deep in each region.
+  // Spacings: the nearest neighbour (an fcc cell's b / sqrt(2)) deep in each region.
   const auto spacing_near = [&](const Vec3& at) {
     std::vector<Vec3> local;
     for (const Vec3& x : state.gas.position)
       if ((x - at).norm() < 0.15) local.push_back(x);
     return nearest_separation(local);
   };
-  EXPECT_NEAR(spacing_near(Vec3(0, 0, 0)), 1.0 / 64, 1e-12);
-  EXPECT_NEAR(spacing_near(Vec3(1.0, 0, 0)), 1.0 / 32, 1e-12);
-  EXPECT_NEAR(spacing_near(Vec3(-1.0, 0, 0)), 1.0 / 32, 1e-12);
+  EXPECT_NEAR(spacing_near(Vec3(0, 0, 0)), cell / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(spacing_near(Vec3(1.0, 0, 0)), 2 * cell / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(spacing_near(Vec3(-1.0, 0, 0)), 2 * cell / std::sqrt(2.0), 1e-12);
 }
 
 TEST(Region, TheRunStartsWithTheScenesInternalEnergy) {
   // An ideal gas's u comes from the scene (P / ((gamma - 1) rho), or internal_energy itself):
   // Simulation::initialise(true), as `sphlab run` calls it, must keep it (only barotropic EOS
   // set u from the density), and the pressure the EOS then gives from the SPH density is the
-  // scene's, to the lattice's density error (poly6 on a cubic lattice at 57 neighbours: < 1 %).
+  // scene's, to the lattice's density error (poly6 at 57 neighbours on the fcc lattice: 0.2 %).
   std::ifstream in(sod_scene);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const bool from_pressure : {true, false}) {

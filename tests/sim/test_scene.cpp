@@ -230,16 +230,16 @@ TEST_F(BadScene, PeriodicBoxesMustBeGivenAndHoldTheirBodies) {
 
 TEST_F(BadScene, RegionsMustLieInsideAPeriodicBoxWithoutOverlapping) {
   // The shipped tube: dense gas in |x| < 0.5, thin gas out to the box's faces at +-1.5; y and z
-  // span +-0.09375.
-  expect_refused(sod_scene, "--set bodies.dense.max=[0.5,0.09375,0.2]",
+  // span +-0.1.
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.5,0.1,0.2]",
                  {"sod_shock_tube.toml", "bodies.dense.max", "is not inside the box"});
-  expect_refused(sod_scene, "--set bodies.thin_left.min=[-1.6,-0.09375,-0.09375]",
+  expect_refused(sod_scene, "--set bodies.thin_left.min=[-1.6,-0.1,-0.1]",
                  {"bodies.thin_left.min", "region 'thin_left'", "not inside the box"});
-  expect_refused(sod_scene, "--set bodies.dense.max=[0.6,0.09375,0.09375]",
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.6,0.1,0.1]",
                  {"bodies.thin_right.min", "overlaps region 'dense'"});
   expect_refused(sod_scene, "--set domain.periodic=false",
                  {"bodies.dense.kind", "periodic box", "domain.periodic = true"});
-  expect_refused(sod_scene, "--set bodies.dense.max=[-0.5,0.09375,0.09375]",
+  expect_refused(sod_scene, "--set bodies.dense.max=[-0.5,0.1,0.1]",
                  {"bodies.dense.max", "above min on every axis"});
   // A gas sphere in the box may not sit on a region either.
   const fs::path with_ball = folder_ / "ball.toml";
@@ -274,10 +274,10 @@ TEST_F(BadScene, RegionStatesMustBePositiveAndFitTheEos) {
   };
   expect_refused(without("pressure = 1.0\n", "no_pressure.toml"), "",
                  {"no_pressure.toml", "bodies.dense.pressure", "missing", "internal_energy"});
-  expect_refused(without("min = [-0.5, -0.09375, -0.09375]\n", "no_min.toml"), "",
+  expect_refused(without("min = [-0.5, -0.1, -0.1]\n", "no_min.toml"), "",
                  {"no_min.toml", "bodies.dense.min", "missing", "lowest corner"});
-  // Too few particles for a lattice plane across the thin gas's 0.1875 (its cell would be 0.49).
-  expect_refused(sod_scene, "--set resolution.particles=3",
+  // Too few particles for a lattice plane across the thin gas's 0.2 (its fcc cell would be 0.43).
+  expect_refused(sod_scene, "--set resolution.particles=20",
                  {"resolution.particles", "region 'thin_right'", "no lattice plane fits"});
 }
 

@@ -143,9 +143,46 @@ TEST(RocheCase, PassesAndFailsWithTooHeavyAPlanet) {
   EXPECT_TRUE(check_failed(roche_case(broken, small_roche({1.6})), "d1.6_survives"));
 }
 
+TEST(SodTube, WavesStandWhereTheExactSolutionPutsThemAndTheBoxConserves) {
+  // The thesis method's tube at n = 20 (6400 particles, a second): each wave within half the
+  // support radius h of its exact position at t = 0.2 (SPH cannot place a jump finer than its
+  // kernel; measured 0.03 h, 0.13 h and 0.15 h). In the periodic box with global steps mass is
+  // exact (nothing is accreted), momentum is conserved to round-off (pair forces cancel across
+  // the faces through the odd minimum image, sim/core/domain.hpp: ~1e-16 per term over ~30
+  // steps), and energy to the leapfrog's second-order truncation (measured 4e-5; 1e-3 leaves
+  // room for the thread count's different sums while a per cent leak fails).
+  Context context = context_with(Fault::none);
+  SodSettings settings;
+  const SodRun run = sod_tube(context, settings, sod_thesis_method(), 20, false);
+  ASSERT_TRUE(run.reached_end);
+  EXPECT_NEAR(run.measured.shock, run.exact.shock, 0.5 * run.h_at.shock);
+  EXPECT_NEAR(run.measured.contact, run.exact.contact, 0.5 * run.h_at.contact);
+  EXPECT_NEAR(run.measured.fan, run.exact.fan, 0.5 * run.h_at.fan);
+  // The exact positions themselves (Toro's star state for gamma = 5/3, S = 1.8445, u* = 0.8412).
+  EXPECT_NEAR(run.exact.shock, 0.5 + 0.2 * 1.8445, 2e-4);
+  EXPECT_NEAR(run.exact.contact, 0.5 + 0.2 * 0.8412, 2e-4);
+  EXPECT_EQ(run.mass_change, 0.0);
+  EXPECT_LE(run.momentum_error, 1e-13);
+  EXPECT_LE(run.energy_error, 1e-3);
+}
+
+TEST(SodCase, PassesAndFailsWithWeakPressure) {
+  // Both methods at n = 20, as --quick runs them. 20 % too little pressure slows every wave by
+  // sqrt(0.8): the L1 guards see it.
+  SodSettings small;
+  small.resolutions = {20};
+  small.methods = {sod_thesis_method(), sod_wendland_method()};
+  Context good = context_with(Fault::none);
+  const report::Case ok = sod_case(good, small);
+  EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
+  EXPECT_TRUE(all_passed(conservation_case(good)));
+  Context broken = context_with(Fault::weak_pressure);
+  EXPECT_TRUE(check_failed(sod_case(broken, small), "thesis_l1_rho_n20"));
+}
+
 TEST(Registry, HoldsEveryFamilyAndRejectsUnknownNames) {
   const std::vector<std::string> names = case_names();
-  for (const char* family : {"kernel", "polytrope", "jeans", "roche"})
+  for (const char* family : {"kernel", "polytrope", "jeans", "roche", "sod"})
     EXPECT_TRUE(std::any_of(names.begin(), names.end(),
                             [&](const std::string& n) { return n.find(family) == 0; }))
         << family;

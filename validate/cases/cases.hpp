@@ -118,10 +118,11 @@ struct SodSettings {
   double gamma = 5.0 / 3.0;
   double end_time = 0.2;
   // The full run's studies of where the thesis method fails, none when empty: the resolutions
-  // of its cubic-lattice runs, and the Courant numbers tried with Beeman (largest first) at the
-  // first resolution.
+  // of its cubic-lattice runs, and the Courant numbers tried with Beeman (largest first) at
+  // beeman_cells.
   std::vector<int> cubic_resolutions;
   std::vector<double> beeman_courants;
+  int beeman_cells = 80;
 };
 SodSettings sod_settings(Tier tier);
 // Positions on the folded axis |x| where the density crosses each wave's level.

@@ -195,6 +195,7 @@ SodSettings sod_settings(Tier tier) {
     s.resolutions = {20, 40, 80, 160};
     s.cubic_resolutions = {32, 64, 128};
     s.beeman_courants = {0.3, 0.2, 0.15, 0.1};
+    s.beeman_cells = 80;
   }
   return s;
 }
@@ -376,7 +377,12 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
       "Monaghan viscosity alpha = 1, beta = 2, no conductivity, no grad-h terms) and the same "
       "with the Wendland C4 kernel at 200 neighbours (Dehnen & Aly 2012), both with global KDK "
       "leapfrog at C = 0.3. Not yet in the code, so not here: grad-h, a viscosity switch, "
-      "artificial conductivity (issue 17, item 2).",
+      "artificial conductivity (issue 17, item 2). The full run adds where the thesis method "
+      "fails: on a cubic lattice (the flow along a lattice axis), and with its own integrator, "
+      "Beeman (eq. 60), whose energy error at C = 0.3 grows with resolution (on the cubic "
+      "lattice it blew up at n = 32 when the case was written, and was stable there without "
+      "viscosity: the viscous force, evaluated with Beeman's velocity extrapolated from the "
+      "last two accelerations, is where it breaks).",
       settings.gamma, settings.end_time, exact.star_pressure(), exact.star_velocity(),
       exact.star_density_left(), exact.star_density_right());
 
@@ -392,10 +398,13 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
   report::Chart convergence{"L1 error against particle spacing", "spacing (m / rho_L)^(1/3)",
                             "L1 at t = 0.2", true, true, {}, ""};
   std::string convergence_caption;
+  std::map<int, double> thesis_energy_errors;  // by resolution, for the Beeman study
   for (const SodMethod& method : settings.methods) {
     std::vector<SodRun> runs;
-    for (const int cells : settings.resolutions)
+    for (const int cells : settings.resolutions) {
       runs.push_back(sod_tube(context, settings, method, cells, true));
+      if (method.name == "thesis") thesis_energy_errors[cells] = runs.back().energy_error;
+    }
     const SodRun& coarsest = runs.front();
     const SodRun& finest = runs.back();
     const auto guard = written.find(method.name);
@@ -497,20 +506,25 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     SodMethod beeman = sod_thesis_method();
     beeman.name = "thesis_beeman";
     beeman.integrator = BeemanIntegrator{};
+    const int cells = settings.beeman_cells;
+    // What KDK leapfrog keeps at the thesis's C = 0.3 on the same tube.
+    const auto known = thesis_energy_errors.find(cells);
+    const double leapfrog_energy_error =
+        known != thesis_energy_errors.end()
+            ? known->second
+            : sod_tube(context, settings, sod_thesis_method(), cells, false).energy_error;
     double largest_stable = 0;
     std::string tried;
-    const int cells = settings.resolutions.front();
     for (const double courant : settings.beeman_courants) {
       beeman.courant = courant;
       const SodRun run = sod_tube(context, settings, beeman, cells, false);
-      // Stable: it reached the end with the energy a second-order step keeps (the leapfrog
-      // runs keep 1e-4); an unstable one blows up or ends with errors of order one.
-      const bool stable = run.reached_end && run.energy_error < 1e-2;
+      // Stable: to the end with an energy error a second-order step keeps here, at most ten
+      // times the leapfrog's at C = 0.3 (and at most 1e-3).
+      const double bound = std::min(1e-3, 10 * leapfrog_energy_error);
+      const bool stable = run.reached_end && run.energy_error <= bound;
       tried += fmt::format("{}C = {:g}: {}", tried.empty() ? "" : "; ", courant,
-                           stable ? fmt::format("stable, energy error {:.1e}", run.energy_error)
-                                  : run.reached_end
-                                        ? fmt::format("energy error {:.2g}", run.energy_error)
-                                        : "blew up before t = 0.2");
+                           !run.reached_end ? std::string("blew up before t = 0.2")
+                                            : fmt::format("energy error {:.1e}", run.energy_error));
       if (stable) {
         largest_stable = courant;
         break;
@@ -518,8 +532,9 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     }
     c.checks.push_back(make_check(
         {.name = "thesis_beeman_stable_courant",
-         .metric = fmt::format("largest Courant number (of {:g}, ... {:g}) at which Beeman "
-                               "(thesis eq. 60) runs the tube stably, n = {}",
+         .metric = fmt::format("largest Courant number (trying {:g} down to {:g}) at which Beeman "
+                               "(thesis eq. 60) runs the tube with an energy error at most ten "
+                               "times KDK leapfrog's at C = 0.3, n = {}",
                                settings.beeman_courants.front(), settings.beeman_courants.back(),
                                cells),
          .value = largest_stable,
@@ -527,12 +542,10 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
          .tolerance = settings.beeman_courants.back(),
          .reason = "where the thesis method fails: the study must find a Courant number at "
                    "which the thesis's integrator runs a shock; the case runs KDK leapfrog "
-                   "because Beeman does not at the thesis's 0.3",
-         .verdict = fmt::format(
-             "{}. Beeman evaluates the viscous force with velocities extrapolated from the last "
-             "two accelerations; in the shock it diverges at steps KDK leapfrog takes stably "
-             "(C = 0.3 here), so the thesis's own integrator needs C <= {:g} for Sod.",
-             tried, largest_stable),
+                   "instead",
+         .verdict = fmt::format("Beeman: {} (KDK leapfrog at C = 0.3: {:.1e}): the thesis's "
+                                "integrator needs C <= {:g} on this tube.",
+                                tried, leapfrog_energy_error, largest_stable),
          .seconds = clock.seconds(),
          .noise = 0.5}));
   }
