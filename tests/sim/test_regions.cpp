@@ -227,3 +227,40 @@ TEST(Region, AFilledPeriodicBoxStaysStill) {
 
 }  // namespace
 }  // namespace sphlab
+
+namespace sphlab {
+namespace {
+
+TEST(Region, ItsKeysAreInTheSceneSchema) {
+  // The robustness label and the fuzzers draw their hostile inputs from the schema the readers
+  // record, so a region's keys must be in it with their types and ranges.
+  const std::vector<SchemaKey> schema = scene_schema(sod_scene, {});
+  const auto find = [&](const std::string& path) -> const SchemaKey* {
+    for (const SchemaKey& k : schema)
+      if (k.path == path) return &k;
+    return nullptr;
+  };
+  using Type = SchemaKey::Type;
+  const std::pair<const char*, Type> expected[] = {
+      {"bodies.dense.kind", Type::choice},      {"bodies.dense.min", Type::vector3},
+      {"bodies.dense.max", Type::vector3},      {"bodies.dense.lattice", Type::choice},
+      {"bodies.dense.density", Type::number},   {"bodies.dense.pressure", Type::number},
+      {"bodies.dense.velocity_field", Type::choice}, {"bodies.dense.velocity", Type::vector3},
+      {"bodies.dense.colour", Type::vector3}};
+  for (const auto& [path, type] : expected) {
+    const SchemaKey* key = find(path);
+    ASSERT_NE(key, nullptr) << path;
+    EXPECT_EQ(key->type, type) << path;
+  }
+  EXPECT_FALSE(find("bodies.dense.density")->range.contains(0));
+  EXPECT_FALSE(find("bodies.dense.pressure")->range.contains(-1));
+  EXPECT_EQ(find("bodies.dense.lattice")->choices, (std::vector<std::string>{"cubic", "fcc"}));
+  EXPECT_EQ(find("bodies.dense.kind")->choices,
+            (std::vector<std::string>{"gas", "point_mass", "region"}));
+  // Keys of the other kinds are not asked for a region.
+  EXPECT_EQ(find("bodies.dense.mass"), nullptr);
+  EXPECT_EQ(find("bodies.dense.relax"), nullptr);
+}
+
+}  // namespace
+}  // namespace sphlab

@@ -256,7 +256,9 @@ TEST_F(BadScene, RegionStatesMustBePositiveAndFitTheEos) {
                  {"bodies.thin_right.pressure", "expected a number > 0"});
   expect_refused(sod_scene, "--set bodies.dense.internal_energy=1.5",
                  {"bodies.dense.internal_energy", "either pressure or internal_energy"});
-  expect_refused(sod_scene, "--set physics.eos.type=isothermal --set physics.eos.sound_speed=1",
+  expect_refused(sod_scene,
+                 "--set physics.eos.type=barotropic --set physics.eos.sound_speed=1 "
+                 "--set physics.eos.critical_density=10",
                  {"bodies.dense.pressure", "only an ideal gas"});
   expect_refused(sod_scene, "--set bodies.dense.lattice=hcp",
                  {"bodies.dense.lattice", R"(expected one of "cubic", "fcc")"});
@@ -415,8 +417,9 @@ TEST(Scene, APeriodicSceneRunsInsideItsBox) {
     for (const Vec3& x : sim.gas().position) crossed += x.x() < -1.5e3;
     EXPECT_GT(crossed, 10u) << integrator;
     const Diagnostics end = sim.diagnostics();
-    if (integrator != "block")
+    if (integrator != "block") {
       EXPECT_LE((end.momentum - start.momentum).norm(), 1e-12 * drift) << integrator;
+    }
     for (double h : sim.gas().smoothing_length) ASSERT_LE(h, d.max_support()) << integrator;
   }
 }

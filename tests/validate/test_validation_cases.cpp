@@ -168,7 +168,8 @@ TEST(SodTube, WavesStandWhereTheExactSolutionPutsThemAndTheBoxConserves) {
 
 TEST(SodCase, PassesAndFailsWithWeakPressure) {
   // Both methods at n = 20, as --quick runs them. 20 % too little pressure slows every wave by
-  // sqrt(0.8): the L1 guards see it.
+  // sqrt(0.8) and lowers every plateau's pressure: the L1 guards of v and P see it (the wave
+  // positions move by less than their tolerance, half a support radius, at this resolution).
   SodSettings small;
   small.resolutions = {20};
   small.methods = {sod_thesis_method(), sod_wendland_method()};
@@ -177,7 +178,9 @@ TEST(SodCase, PassesAndFailsWithWeakPressure) {
   EXPECT_TRUE(all_passed(ok)) << failed_checks(ok);
   EXPECT_TRUE(all_passed(conservation_case(good)));
   Context broken = context_with(Fault::weak_pressure);
-  EXPECT_TRUE(check_failed(sod_case(broken, small), "thesis_l1_rho_n20"));
+  const report::Case bad = sod_case(broken, small);
+  EXPECT_TRUE(check_failed(bad, "thesis_l1_v_n20"));  // measured 0.079 against 0.054
+  EXPECT_TRUE(check_failed(bad, "thesis_l1_P_n20"));  // 0.111 against 0.028
 }
 
 TEST(Registry, HoldsEveryFamilyAndRejectsUnknownNames) {

@@ -421,6 +421,10 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     convergence.series.push_back(points(method.name + " L1(rho)", spacing, l1_rho));
     convergence.series.push_back(points(method.name + " L1(v)", spacing, l1_v));
     convergence.series.push_back(points(method.name + " L1(P)", spacing, l1_p));
+    if (method.name != "thesis" && runs.size() >= 2)  // slope 1 through its coarsest L1(rho)
+      convergence.series.push_back(line("first order", {spacing.front(), spacing.back()},
+                                        {l1_rho.front(), l1_rho.front() * spacing.back() /
+                                                             spacing.front()}));
     const std::string label = fmt::format("{}, n = {}", method.name, finest.cells);
     density_chart.series.push_back(thinned(label, finest.x, finest.density));
     pressure_chart.series.push_back(thinned(label, finest.x, finest.pressure));
