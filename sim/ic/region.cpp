@@ -32,7 +32,9 @@ Vec3 velocity_at(const VelocityField& field, const Vec3& /*position*/) {
                     field);
 }
 
-std::size_t points_per_cell(Lattice lattice) { return lattice == Lattice::cubic ? 1 : 4; }
+std::size_t points_per_cell(Lattice lattice) {
+  return lattice == Lattice::cubic ? 1 : 4;
+}
 
 double ideal_cell_side(Lattice lattice, double particle_mass, double density) {
   return std::cbrt(static_cast<double>(points_per_cell(lattice)) * particle_mass / density);

@@ -35,10 +35,10 @@ double softening_length(const Scene& scene) {
   for (const auto& b : scene.bodies) {
     if (b.kind == BodySpec::Kind::point_mass) continue;
     // A sphere's lattice spacing (ic::lattice_sphere) or a region's (ic::fill_region).
-    const double h0 =
-        b.kind == BodySpec::Kind::region
-            ? std::cbrt(3 * neighbours * scene.particle_mass / (4 * constants::pi * b.region.density))
-            : b.radius * std::cbrt(neighbours / static_cast<double>(b.particles));
+    const double h0 = b.kind == BodySpec::Kind::region
+                          ? std::cbrt(3 * neighbours * scene.particle_mass /
+                                      (4 * constants::pi * b.region.density))
+                          : b.radius * std::cbrt(neighbours / static_cast<double>(b.particles));
     h_sum += h0 * static_cast<double>(b.particles);
     count += b.particles;
   }
@@ -132,11 +132,11 @@ InitialState build_initial_state(const Scene& scene,
                                       scene.physics.hydro.smoothing.target_neighbours);
       const ic::LatticeFit fit = ic::fit_lattice(region, scene.particle_mass);
       const double unit = scene.units.length;
-      log(fmt::format("{}: {} particles on a {} lattice of {} x {} x {} cells of {:.4g} x {:.4g} "
+      log(
+          fmt::format("{}: {} particles on a {} lattice of {} x {} x {} cells of {:.4g} x {:.4g} "
                       "x {:.4g} {}, density {:.6g} kg/m^3 (asked {:.6g})",
-                      spec.name, gas.size(),
-                      region.lattice == ic::Lattice::cubic ? "cubic" : "fcc", fit.cells[0],
-                      fit.cells[1], fit.cells[2], fit.cell_side.x() / unit,
+                      spec.name, gas.size(), region.lattice == ic::Lattice::cubic ? "cubic" : "fcc",
+                      fit.cells[0], fit.cells[1], fit.cells[2], fit.cell_side.x() / unit,
                       fit.cell_side.y() / unit, fit.cell_side.z() / unit, scene.units.length_name,
                       fit.realised_density(scene.particle_mass), region.density));
       state.gas.append(gas);

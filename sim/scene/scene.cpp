@@ -124,9 +124,11 @@ void read_region(TableReader& body, BodySpec& b, const Units& u) {
   if (body.has("pressure") && body.has("internal_energy"))
     body.fail("internal_energy", "expected either pressure or internal_energy, not both");
   if (body.has("pressure"))
-    b.pressure = body.number("pressure", 0, Range::positive()) * density_unit * u.velocity * u.velocity;
+    b.pressure =
+        body.number("pressure", 0, Range::positive()) * density_unit * u.velocity * u.velocity;
   if (body.has("internal_energy"))
-    r.internal_energy = body.number("internal_energy", 0, Range::positive()) * u.velocity * u.velocity;
+    r.internal_energy =
+        body.number("internal_energy", 0, Range::positive()) * u.velocity * u.velocity;
   enum class Field { uniform };
   switch (body.choice<Field>("velocity_field", Field::uniform, {{"uniform", Field::uniform}})) {
     case Field::uniform:
@@ -219,8 +221,8 @@ void share_particles(Scene& s, TableReader& resolution) {
               fmt::format("region '{}' (bodies.{}) is {:.3g} {} across on {}, under half its "
                           "lattice cell ({:.3g} {}) at this particle mass: no lattice plane fits; "
                           "raise resolution.particles or widen the region",
-                          b.name, b.name, extent[k] / s.units.length, s.units.length_name,
-                          "xyz"[k], side / s.units.length, s.units.length_name));
+                          b.name, b.name, extent[k] / s.units.length, s.units.length_name, "xyz"[k],
+                          side / s.units.length, s.units.length_name));
       b.particles = ic::fit_lattice(b.region, s.particle_mass).count();
       realised += b.particles;
       continue;
@@ -254,7 +256,8 @@ void resolve_region_energies(Scene& s, TableReader& bodies_table) {
       bodies_table.fail(b.name + ".pressure",
                         "missing; expected the region's pressure or internal_energy for the ideal "
                         "gas");
-    if (b.pressure) b.region.internal_energy = *b.pressure / ((ideal->gamma - 1) * b.region.density);
+    if (b.pressure)
+      b.region.internal_energy = *b.pressure / ((ideal->gamma - 1) * b.region.density);
     if (!std::isfinite(b.region.internal_energy))
       bodies_table.fail(b.name + ".pressure",
                         "expected a pressure whose specific internal energy P / ((gamma - 1) rho) "
@@ -295,11 +298,12 @@ void check_regions(const Scene& s, TableReader& bodies_table) {
     for (std::size_t j = 0; j < s.bodies.size(); ++j) {
       const BodySpec& b = s.bodies[j];
       if (j == i || (b.kind == BodySpec::Kind::region && j < i)) continue;
-      if (b.kind == BodySpec::Kind::region && overlap(r.lower, r.upper, b.region.lower, b.region.upper))
+      if (b.kind == BodySpec::Kind::region &&
+          overlap(r.lower, r.upper, b.region.lower, b.region.upper))
         bodies_table.fail(b.name + ".min",
                           fmt::format("region '{}' ({} to {}) overlaps region '{}' ({} to {})",
-                                      b.name, corner(b.region.lower), corner(b.region.upper), a.name,
-                                      corner(r.lower), corner(r.upper)));
+                                      b.name, corner(b.region.lower), corner(b.region.upper),
+                                      a.name, corner(r.lower), corner(r.upper)));
       if (b.kind == BodySpec::Kind::gas &&
           overlap(r.lower, r.upper, b.position.array() - b.radius, b.position.array() + b.radius))
         bodies_table.fail(b.name + ".position",
@@ -382,8 +386,9 @@ std::vector<BodySpec> read_bodies(TableReader& bodies_table, const Units& u) {
     bodies.push_back(read_body(bodies_table.table(name), name, u));
   bodies_table.finish();
   if (std::none_of(bodies.begin(), bodies.end(), holds_gas))
-    bodies_table.fail("", "expected at least one [bodies.NAME] table with kind = \"gas\" or "
-                          "\"region\"");
+    bodies_table.fail("",
+                      "expected at least one [bodies.NAME] table with kind = \"gas\" or "
+                      "\"region\"");
   return bodies;
 }
 

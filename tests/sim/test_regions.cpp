@@ -78,9 +78,9 @@ TEST(Region, FccLatticeIsCloseOrdered) {
   EXPECT_NEAR(nearest_separation(p.position), b / std::sqrt(2.0), 1e-14);
   // An interior point has 12 nearest neighbours.
   const Vec3 centre(0.25, 0.25, 0.375);
-  const auto inner = std::min_element(p.position.begin(), p.position.end(), [&](const Vec3& x, const Vec3& y) {
-    return (x - centre).norm() < (y - centre).norm();
-  });
+  const auto inner = std::min_element(
+      p.position.begin(), p.position.end(),
+      [&](const Vec3& x, const Vec3& y) { return (x - centre).norm() < (y - centre).norm(); });
   const auto nearest = std::count_if(p.position.begin(), p.position.end(), [&](const Vec3& x) {
     const double d = (x - *inner).norm();
     return d > 0 && d < b / std::sqrt(2.0) * (1 + 1e-9);
@@ -155,7 +155,8 @@ TEST(Region, SodSceneHasEqualMassesAcrossItsDensityJump) {
     ASSERT_EQ(m, scene.particle_mass);
     mass += m;
   }
-  for (const BodySpec& b : scene.bodies) expected += b.region.density * (b.region.upper - b.region.lower).prod();
+  for (const BodySpec& b : scene.bodies)
+    expected += b.region.density * (b.region.upper - b.region.lower).prod();
   EXPECT_NEAR(mass, expected, 1e-12 * expected);  // exact lattices: sum rho V to round-off
   // Spacings: the nearest neighbour (an fcc cell's b / sqrt(2)) deep in each region.
   const auto spacing_near = [&](const Vec3& at) {
@@ -213,9 +214,10 @@ TEST(Region, AFilledPeriodicBoxStaysStill) {
     PhysicsConfig physics;
     physics.gravity.enabled = false;
     physics.eos = eos::IdealGas{5.0 / 3.0};
-    physics.domain = {.periodic = true, .origin = Vec3(-0.5, -0.3, -0.2), .box = Vec3(1.0, 0.6, 0.4)};
-    ic::RegionSpec r = region(physics.domain.origin, physics.domain.origin + physics.domain.box,
-                              1.0, lattice);
+    physics.domain = {
+        .periodic = true, .origin = Vec3(-0.5, -0.3, -0.2), .box = Vec3(1.0, 0.6, 0.4)};
+    ic::RegionSpec r =
+        region(physics.domain.origin, physics.domain.origin + physics.domain.box, 1.0, lattice);
     r.velocity = ic::UniformVelocity{};
     Simulation sim(physics, ic::fill_region(r, 1.0 / 2900, 57), {});
     sim.initialise(true);
@@ -242,9 +244,9 @@ TEST(Region, ItsKeysAreInTheSceneSchema) {
   };
   using Type = SchemaKey::Type;
   const std::pair<const char*, Type> expected[] = {
-      {"bodies.dense.kind", Type::choice},      {"bodies.dense.min", Type::vector3},
-      {"bodies.dense.max", Type::vector3},      {"bodies.dense.lattice", Type::choice},
-      {"bodies.dense.density", Type::number},   {"bodies.dense.pressure", Type::number},
+      {"bodies.dense.kind", Type::choice},           {"bodies.dense.min", Type::vector3},
+      {"bodies.dense.max", Type::vector3},           {"bodies.dense.lattice", Type::choice},
+      {"bodies.dense.density", Type::number},        {"bodies.dense.pressure", Type::number},
       {"bodies.dense.velocity_field", Type::choice}, {"bodies.dense.velocity", Type::vector3},
       {"bodies.dense.colour", Type::vector3}};
   for (const auto& [path, type] : expected) {

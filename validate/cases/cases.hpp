@@ -100,7 +100,7 @@ RocheBisection roche_bisection(Context& context, const RocheSettings& settings, 
 
 // Sod's shock tube against the exact Riemann solution (sod_case.cpp).
 struct SodMethod {
-  std::string name = "thesis";  // an identifier: check names, the conservation ledger
+  std::string name = "thesis";       // an identifier: check names, the conservation ledger
   kernels::KernelSelection kernels;  // poly6 / spiky by default
   double neighbours = 57;
   ic::Lattice lattice = ic::Lattice::fcc;

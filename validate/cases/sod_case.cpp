@@ -101,12 +101,13 @@ double crossing(const TubeProfile& p, double level, double x_from, double x_to) 
 // The three waves, each where the density crosses the middle of its own jump: the shock coming
 // in from the face, the contact going out from the fan's tail, the rarefaction by the middle of
 // the fan going out from the centre (the fan's ends are kinks, which no level finds unbiased).
-SodWaves locate_waves(const TubeProfile& p, const analytic::RiemannSolution& exact, double fan_tail) {
+SodWaves locate_waves(const TubeProfile& p, const analytic::RiemannSolution& exact,
+                      double fan_tail) {
   SodWaves w;
   w.shock = crossing(p, 0.5 * (exact.star_density_right() + thin_state.density), half_length,
                      interface_x);
-  w.contact = crossing(p, 0.5 * (exact.star_density_left() + exact.star_density_right()),
-                       fan_tail, half_length);
+  w.contact = crossing(p, 0.5 * (exact.star_density_left() + exact.star_density_right()), fan_tail,
+                       half_length);
   w.fan = crossing(p, 0.5 * (dense_state.density + exact.star_density_left()), 0, half_length);
   return w;
 }
@@ -131,8 +132,7 @@ SodWaves smoothing_at(const std::vector<Sample>& samples, const SodWaves& at, do
 // to it, Domain::max_support, and the particle would find fewer neighbours than the method's).
 int cells_across(const SodMethod& method) {
   const auto per_cell = static_cast<double>(ic::points_per_cell(method.lattice));
-  const double support_in_cells =
-      std::cbrt(3 * method.neighbours / (4 * constants::pi * per_cell));
+  const double support_in_cells = std::cbrt(3 * method.neighbours / (4 * constants::pi * per_cell));
   return static_cast<int>(std::ceil(1.25 * 2 * support_in_cells));
 }
 
@@ -156,9 +156,8 @@ PhysicsConfig tube_physics(const SodSettings& settings, const SodMethod& method,
   return physics;
 }
 
-double l1_norm(const std::vector<Sample>& samples, const analytic::RiemannSolution& exact,
-               double t, double Sample::*field, double analytic::GasState::*exact_field,
-               double scale) {
+double l1_norm(const std::vector<Sample>& samples, const analytic::RiemannSolution& exact, double t,
+               double Sample::*field, double analytic::GasState::*exact_field, double scale) {
   double sum = 0;
   for (const Sample& s : samples) sum += std::abs(s.*field - exact_at(exact, s.x, t).*exact_field);
   return sum / (static_cast<double>(samples.size()) * scale);
@@ -176,7 +175,9 @@ std::string method_words(const SodMethod& method) {
 
 }  // namespace
 
-SodMethod sod_thesis_method() { return {}; }
+SodMethod sod_thesis_method() {
+  return {};
+}
 
 SodMethod sod_wendland_method() {
   SodMethod m;
@@ -207,8 +208,9 @@ SodRun sod_tube(Context& context, const SodSettings& settings, const SodMethod& 
   const Domain& box = physics.domain;
   // One particle mass for both gases (equal masses across the jump, ic/region.hpp): the dense
   // gas's lattice cell is 1 / cells, the thin gas's twice that.
-  const double mass = dense_state.density /
-                      (std::pow(cells, 3) * static_cast<double>(ic::points_per_cell(method.lattice)));
+  const double mass =
+      dense_state.density /
+      (std::pow(cells, 3) * static_cast<double>(ic::points_per_cell(method.lattice)));
   // Fault::weak_pressure: both gases start with 20 % too little thermal energy, so 20 % too
   // little pressure.
   const double pressure_factor = context.fault() == Fault::weak_pressure ? 0.8 : 1.0;
@@ -248,8 +250,8 @@ SodRun sod_tube(Context& context, const SodSettings& settings, const SodMethod& 
   const std::vector<Sample> samples = folded_samples(sim.gas(), settings.gamma);
   // SPLASH's L1: the mean over the particles of |f - f_exact|, over the largest |f_exact| (the
   // dense state's density and pressure, the star region's velocity).
-  run.l1_density =
-      l1_norm(samples, exact, t, &Sample::density, &analytic::GasState::density, dense_state.density);
+  run.l1_density = l1_norm(samples, exact, t, &Sample::density, &analytic::GasState::density,
+                           dense_state.density);
   run.l1_velocity = l1_norm(samples, exact, t, &Sample::velocity, &analytic::GasState::velocity,
                             exact.star_velocity());
   run.l1_pressure = l1_norm(samples, exact, t, &Sample::pressure, &analytic::GasState::pressure,
@@ -299,6 +301,18 @@ report::Series thinned(std::string label, const std::vector<double>& x,
     ys.push_back(y[k]);
   }
   return points(std::move(label), std::move(xs), std::move(ys));
+}
+
+// The mean folded velocity of the star region's bulk, |x| in [0.5, 0.8]: between the fan's tail
+// at 0.47 and the shock at 0.87, where the exact velocity is u* (continuous across the contact).
+double star_velocity(const SodRun& run) {
+  double sum = 0, n = 0;
+  for (std::size_t k = 0; k < run.x.size(); ++k)
+    if (run.x[k] > 0.5 && run.x[k] < 0.8) {
+      sum += run.velocity[k];
+      n += 1;
+    }
+  return n > 0 ? sum / n : report::not_a_number;
 }
 
 // The checks of one method at its finest resolution: where the waves stand.
@@ -389,14 +403,27 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
   // Values measured at n = 20 when the case was written, for the guards.
   const std::map<std::string, Guard> written = {{"thesis", {0.0197, 0.0433, 0.0224}},
                                                 {"wendland_c4", {0.0236, 0.0533, 0.0267}}};
-  report::Chart density_chart{"Density along the tube at t = 0.2", "|x|", "rho", false, false, {},
-                              ""};
-  report::Chart pressure_chart{"Pressure along the tube at t = 0.2", "|x|", "P", false, false, {},
-                               ""};
-  report::Chart velocity_chart{"Velocity along the tube at t = 0.2", "|x|", "v_x (folded)",
-                               false, false, {}, ""};
-  report::Chart convergence{"L1 error against particle spacing", "spacing (m / rho_L)^(1/3)",
-                            "L1 at t = 0.2", true, true, {}, ""};
+  report::Chart density_chart{
+      "Density along the tube at t = 0.2", "|x|", "rho", false, false, {}, ""};
+  report::Chart pressure_chart{
+      "Pressure along the tube at t = 0.2", "|x|", "P", false, false, {}, ""};
+  report::Chart velocity_chart{
+      "Velocity along the tube at t = 0.2", "|x|", "v_x (folded)", false, false, {}, ""};
+  report::Chart convergence{"L1(rho) against particle spacing",
+                            "spacing (m / rho_L)^(1/3)",
+                            "L1(rho) at t = 0.2",
+                            true,
+                            true,
+                            {},
+                            ""};
+  report::Chart other_norms{"L1(v) and L1(P) against particle spacing",
+                            "spacing (m / rho_L)^(1/3)",
+                            "L1 at t = 0.2",
+                            true,
+                            true,
+                            {},
+                            "The velocity's and the pressure's L1 norms, which the orders in "
+                            "the checks fit."};
   std::string convergence_caption;
   std::map<int, double> thesis_energy_errors;  // by resolution, for the Beeman study
   for (const SodMethod& method : settings.methods) {
@@ -408,7 +435,8 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     const SodRun& coarsest = runs.front();
     const SodRun& finest = runs.back();
     const auto guard = written.find(method.name);
-    if (guard != written.end() && coarsest.cells == 20) l1_guards(c, method, coarsest, guard->second);
+    if (guard != written.end() && coarsest.cells == 20)
+      l1_guards(c, method, coarsest, guard->second);
     wave_checks(c, method, finest);
 
     std::vector<double> spacing, l1_rho, l1_v, l1_p;
@@ -418,13 +446,13 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
       l1_v.push_back(r.l1_velocity);
       l1_p.push_back(r.l1_pressure);
     }
-    convergence.series.push_back(points(method.name + " L1(rho)", spacing, l1_rho));
-    convergence.series.push_back(points(method.name + " L1(v)", spacing, l1_v));
-    convergence.series.push_back(points(method.name + " L1(P)", spacing, l1_p));
+    convergence.series.push_back(points(method.name, spacing, l1_rho));
+    other_norms.series.push_back(points(method.name + " L1(v)", spacing, l1_v));
+    other_norms.series.push_back(points(method.name + " L1(P)", spacing, l1_p));
     if (method.name != "thesis" && runs.size() >= 2)  // slope 1 through its coarsest L1(rho)
-      convergence.series.push_back(line("first order", {spacing.front(), spacing.back()},
-                                        {l1_rho.front(), l1_rho.front() * spacing.back() /
-                                                             spacing.front()}));
+      convergence.series.push_back(
+          line("first order", {spacing.front(), spacing.back()},
+               {l1_rho.front(), l1_rho.front() * spacing.back() / spacing.front()}));
     const std::string label = fmt::format("{}, n = {}", method.name, finest.cells);
     density_chart.series.push_back(thinned(label, finest.x, finest.density));
     pressure_chart.series.push_back(thinned(label, finest.x, finest.pressure));
@@ -436,8 +464,9 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     const bool target = method.name != "thesis";
     std::string steps;
     for (std::size_t k = 1; k < runs.size(); ++k)
-      steps += fmt::format("{}{:.2f}", k > 1 ? ", " : "",
-                           std::log(l1_rho[k] / l1_rho[k - 1]) / std::log(spacing[k] / spacing[k - 1]));
+      steps +=
+          fmt::format("{}{:.2f}", k > 1 ? ", " : "",
+                      std::log(l1_rho[k] / l1_rho[k - 1]) / std::log(spacing[k] / spacing[k - 1]));
     const auto order_check = [&](const char* what, const std::vector<double>& l1) {
       const double order = log_log_slope(spacing, l1);
       c.checks.push_back(make_check(
@@ -457,21 +486,22 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
                      "error that falls with the neighbour number, not with h (Read, Hayfield & "
                      "Agertz 2010; Zhu, Li & Hernquist 2015), so the thesis method is expected "
                      "to stall at a floor; the bound catches an error that grows with resolution",
-           .verdict = fmt::format("L1({}) from {:.4f} (n = {}) to {:.4f} (n = {}): order {:.2f}{}.",
-                                  what, l1.front(), runs.front().cells, l1.back(), finest.cells,
-                                  order,
-                                  std::string(what) == "rho"
-                                      ? fmt::format(" (between successive resolutions: {})", steps)
-                                      : ""),
+           .verdict =
+               fmt::format("L1({}) from {:.4f} (n = {}) to {:.4f} (n = {}): order {:.2f}{}.", what,
+                           l1.front(), runs.front().cells, l1.back(), finest.cells, order,
+                           std::string(what) == "rho"
+                               ? fmt::format(" (between successive resolutions: {})", steps)
+                               : ""),
            .seconds = 0,
            .noise = 0.1}));
-      c.checks.back().plot_data = {points(fmt::format("{} L1({})", method.name, what), spacing, l1)};
+      c.checks.back().plot_data = {
+          points(fmt::format("{} L1({})", method.name, what), spacing, l1)};
     };
     order_check("rho", l1_rho);
     order_check("v", l1_v);
     order_check("P", l1_p);
-    convergence_caption += fmt::format("{} {}: L1(rho) order {:.2f} (steps {}). ",
-                                       method.name, target ? "(target >= 0.7)" : "(reported)",
+    convergence_caption += fmt::format("{} {}: L1(rho) order {:.2f} (steps {}). ", method.name,
+                                       target ? "(target >= 0.7)" : "(reported)",
                                        log_log_slope(spacing, l1_rho), steps);
   }
 
@@ -488,22 +518,15 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
       spacing.push_back(runs.back().spacing);
       l1_rho.push_back(runs.back().l1_density);
     }
-    convergence.series.push_back(points("thesis on a cubic lattice L1(rho)", spacing, l1_rho));
+    convergence.series.push_back(points("thesis on a cubic lattice", spacing, l1_rho));
     convergence_caption += fmt::format(
         "On a cubic lattice the thesis method stalls: L1(rho) {:.4f} at n = {}, {:.4f} at n = "
-        "{} (order {:.2f}), the star region's velocity {:.0f} % low at every resolution: the "
-        "planar flow along a lattice axis compresses and stretches the lattice's shells of 57 "
+        "{} (order {:.2f}), the star region's velocity {:.0f} % below u* at n = {}: the planar "
+        "flow along a lattice axis compresses and stretches the lattice's shells of 57 "
         "neighbours, whose sums are then biased by a fraction that no h removes. ",
         l1_rho.front(), runs.front().cells, l1_rho.back(), runs.back().cells,
-        log_log_slope(spacing, l1_rho), 100 * (1 - [&] {
-          double v = 0, n = 0;  // the star region between the fan's tail and the shock, |x| in [0.5, 0.8]
-          for (std::size_t k = 0; k < runs.back().x.size(); ++k)
-            if (runs.back().x[k] > 0.5 && runs.back().x[k] < 0.8) {
-              v += runs.back().velocity[k];
-              n += 1;
-            }
-          return v / n / exact.star_velocity();
-        }()));
+        log_log_slope(spacing, l1_rho),
+        100 * (1 - star_velocity(runs.back()) / exact.star_velocity()), runs.back().cells);
   }
   if (!settings.beeman_courants.empty()) {
     const Stopwatch clock;
@@ -536,11 +559,11 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
     }
     c.checks.push_back(make_check(
         {.name = "thesis_beeman_stable_courant",
-         .metric = fmt::format("largest Courant number (trying {:g} down to {:g}) at which Beeman "
-                               "(thesis eq. 60) runs the tube with an energy error at most ten "
-                               "times KDK leapfrog's at C = 0.3, n = {}",
-                               settings.beeman_courants.front(), settings.beeman_courants.back(),
-                               cells),
+         .metric =
+             fmt::format("largest Courant number (trying {:g} down to {:g}) at which Beeman "
+                         "(thesis eq. 60) runs the tube with an energy error at most ten "
+                         "times KDK leapfrog's at C = 0.3, n = {}",
+                         settings.beeman_courants.front(), settings.beeman_courants.back(), cells),
          .value = largest_stable,
          .comparison = report::Comparison::at_least,
          .tolerance = settings.beeman_courants.back(),
@@ -578,7 +601,7 @@ report::Case sod_case(Context& context, const SodSettings& settings) {
   convergence.caption = convergence_caption.empty()
                             ? "One resolution per method (--quick): no order."
                             : convergence_caption;
-  c.charts = {density_chart, pressure_chart, velocity_chart, convergence};
+  c.charts = {density_chart, pressure_chart, velocity_chart, convergence, other_norms};
   return c;
 }
 
