@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 
 const fs::path roche_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "roche.toml";
 const fs::path giant_impact_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "giant_impact.toml";
+const fs::path sod_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "tests" / "sod_shock_tube.toml";
 
 // A gas sphere of radius 1 (km) in a periodic box, without gravity, as a periodic scene must be.
 const std::string periodic_scene = R"(title = "a sphere in a periodic box"
@@ -227,6 +228,61 @@ TEST_F(BadScene, PeriodicBoxesMustBeGivenAndHoldTheirBodies) {
   expect_refused(no_box, "", {"no_box.toml", "domain.box", "missing", "periodic = true"});
 }
 
+TEST_F(BadScene, RegionsMustLieInsideAPeriodicBoxWithoutOverlapping) {
+  // The shipped tube: dense gas in |x| < 0.5, thin gas out to the box's faces at +-1.5; y and z
+  // span +-0.1.
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.5,0.1,0.2]",
+                 {"sod_shock_tube.toml", "bodies.dense.max", "is not inside the box"});
+  expect_refused(sod_scene, "--set bodies.thin_left.min=[-1.6,-0.1,-0.1]",
+                 {"bodies.thin_left.min", "region 'thin_left'", "not inside the box"});
+  expect_refused(sod_scene, "--set bodies.dense.max=[0.6,0.1,0.1]",
+                 {"bodies.thin_right.min", "overlaps region 'dense'"});
+  expect_refused(sod_scene, "--set domain.periodic=false",
+                 {"bodies.dense.kind", "periodic box", "domain.periodic = true"});
+  expect_refused(sod_scene, "--set bodies.dense.max=[-0.5,0.1,0.1]",
+                 {"bodies.dense.max", "above min on every axis"});
+  // A gas sphere in the box may not sit on a region either.
+  const fs::path with_ball = folder_ / "ball.toml";
+  std::ofstream(with_ball) << read(sod_scene)
+                           << "\n[bodies.ball]\nkind = \"gas\"\nmass = 0.001\nradius = 0.05\n"
+                              "relax = false\nposition = [0.4, 0, 0]\n";
+  expect_refused(with_ball, "", {"ball.toml", "bodies.ball.position", "overlaps region 'dense'"});
+}
+
+TEST_F(BadScene, RegionStatesMustBePositiveAndFitTheEos) {
+  expect_refused(sod_scene, "--set bodies.dense.density=0",
+                 {"sod_shock_tube.toml", "bodies.dense.density", "expected a number > 0"});
+  expect_refused(sod_scene, "--set bodies.thin_right.pressure=-0.1",
+                 {"bodies.thin_right.pressure", "expected a number > 0"});
+  expect_refused(sod_scene, "--set bodies.dense.internal_energy=1.5",
+                 {"bodies.dense.internal_energy", "either pressure or internal_energy"});
+  expect_refused(sod_scene,
+                 "--set physics.eos.type=barotropic --set physics.eos.sound_speed=1 "
+                 "--set physics.eos.critical_density=10",
+                 {"bodies.dense.pressure", "only an ideal gas"});
+  expect_refused(sod_scene, "--set bodies.dense.lattice=hcp",
+                 {"bodies.dense.lattice", R"(expected one of "cubic", "fcc")"});
+  expect_refused(sod_scene, "--set bodies.dense.velocity_field=gresho",
+                 {"bodies.dense.velocity_field", R"("uniform")"});
+  expect_refused(sod_scene, "--set bodies.dense.mass=1", {"unknown key 'bodies.dense.mass'"});
+  expect_refused(sod_scene, "--set bodies.dense.relax=true", {"unknown key 'bodies.dense.relax'"});
+  const std::string text = read(sod_scene);
+  const auto without = [&](const std::string& line, const std::string& name) {
+    const fs::path file = folder_ / name;
+    std::string edited = text;
+    edited.erase(edited.find(line), line.size());
+    std::ofstream(file) << edited;
+    return file;
+  };
+  expect_refused(without("pressure = 1.0\n", "no_pressure.toml"), "",
+                 {"no_pressure.toml", "bodies.dense.pressure", "missing", "internal_energy"});
+  expect_refused(without("min = [-0.5, -0.1, -0.1]\n", "no_min.toml"), "",
+                 {"no_min.toml", "bodies.dense.min", "missing", "lowest corner"});
+  // Too few particles for a lattice plane across the thin gas's 0.2 (its fcc cell would be 0.43).
+  expect_refused(sod_scene, "--set resolution.particles=20",
+                 {"resolution.particles", "region 'thin_right'", "no lattice plane fits"});
+}
+
 TEST_F(BadScene, LongValuesAreCutShortInTheMessage) {
   // A value of any length is repeated only as far as it helps to recognise it: the line still
   // names the file, the key and what was expected.
@@ -361,8 +417,9 @@ TEST(Scene, APeriodicSceneRunsInsideItsBox) {
     for (const Vec3& x : sim.gas().position) crossed += x.x() < -1.5e3;
     EXPECT_GT(crossed, 10u) << integrator;
     const Diagnostics end = sim.diagnostics();
-    if (integrator != "block")
+    if (integrator != "block") {
       EXPECT_LE((end.momentum - start.momentum).norm(), 1e-12 * drift) << integrator;
+    }
     for (double h : sim.gas().smoothing_length) ASSERT_LE(h, d.max_support()) << integrator;
   }
 }
