@@ -21,6 +21,7 @@ target_compile_definitions(test_restart PRIVATE
 add_dependencies(test_restart sphlab)
 
 # Frame data: read back bit for bit, drawn again to the live frame's pixels, damage refused.
+# It draws frames with Mesa, so it carries the render tests' sanitizer suppressions for Mesa.
 sphlab_test(test_frame_data LABEL unit
-  SOURCES test_frame_data.cpp
+  SOURCES test_frame_data.cpp ${PROJECT_BINARY_DIR}/tests/render/sanitizer_suppressions.cpp
   LIBS sphlab_frame_views sphlab_frame_data)
