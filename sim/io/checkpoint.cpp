@@ -121,7 +121,8 @@ class Reader {
   void operator()(std::string_view name, std::vector<T>& values) {
     const std::string_view data = field(name, sizeof(T));
     values.resize(data.size() / sizeof(T));
-    std::memcpy(static_cast<void*>(values.data()), data.data(), data.size());
+    // An empty vector's data() may be null, which memcpy may not be given even for 0 bytes.
+    if (!data.empty()) std::memcpy(static_cast<void*>(values.data()), data.data(), data.size());
   }
   void operator()(std::string_view name, std::string& text) { text = std::string(field(name, 1)); }
   template <class T, std::size_t N>

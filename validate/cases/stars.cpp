@@ -92,7 +92,8 @@ Particles uniform_sphere(std::size_t particles, std::uint64_t seed) {
   return ic::lattice_sphere(spec);
 }
 
-PhysicsConfig run_physics(PhysicsConfig physics, Fault fault) {
+PhysicsConfig run_physics(const PhysicsConfig& relaxed, Fault fault) {
+  PhysicsConfig physics = relaxed;
   physics.damping_time = fault == Fault::drag_left_on ? 1.0 : 0.0;  // one t_dyn
   return physics;
 }

@@ -47,6 +47,6 @@ RelaxedStar build_relaxed_star(const StarRecipe& recipe, Fault fault);
 Particles uniform_sphere(std::size_t particles, std::uint64_t seed = 1);
 
 // What the runs apply on top of a case's physics: the drag fault.
-PhysicsConfig run_physics(PhysicsConfig physics, Fault fault);
+PhysicsConfig run_physics(const PhysicsConfig& relaxed, Fault fault);
 
 }  // namespace sphlab::validation
