@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/ic/relax_cache.hpp"
@@ -395,26 +397,37 @@ TEST_F(Interruption, SignalsAtAnyMomentLeaveOnlyWholeFiles) {
   expect_clean_folder(o, "a run after SIGKILL", "roche");
 }
 
-// Two runs started together into one folder: one runs, the other is refused (exit 2, naming the
-// folder's holder) once the lock has stayed held for the moment a run waits for a holder that
-// is being killed, and what the first publishes is whole. The runs last several times that.
-TEST_F(Interruption, TwoRunsIntoOneFolderCannotBothWrite) {
-  const std::string args = longer_run(300);
-  const fs::path a = scratch_ / "a.status", b = scratch_ / "b.status";
-  const std::string one = "SPHLAB_CACHE=" + quote(cache.string()) + " timeout -k 5 " +
-                          std::to_string(hang_seconds) + " " + SPHLAB_BINARY + " " + args;
-  const std::string command = "(" + one + " > /dev/null 2> " + quote((scratch_ / "a.err").string()) +
-                              "; echo $? > " + quote(a.string()) + ") & (" + one +
-                              " > /dev/null 2> " + quote((scratch_ / "b.err").string()) +
-                              "; echo $? > " + quote(b.string()) + ") & wait";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const int status_a = std::stoi(read(a)), status_b = std::stoi(read(b));
-  EXPECT_EQ(std::min(status_a, status_b), 0) << read(scratch_ / "a.err") << read(scratch_ / "b.err");
-  EXPECT_EQ(std::max(status_a, status_b), 2) << read(scratch_ / "a.err") << read(scratch_ / "b.err");
-  const std::string refusal = read(scratch_ / (status_a == 2 ? "a.err" : "b.err"));
-  EXPECT_NE(refusal.find("in use by another sphlab run"), std::string::npos) << refusal;
-  expect_whole_files("two runs into one folder");
-  expect_clean_folder(Outcome{0, ""}, "two runs into one folder", "roche");
+// A second run into a folder that a run holds is refused (exit 2, naming the holder) once the
+// lock has stayed held for the moment a run waits for a holder that is being killed, and the
+// holder, stopped afterwards, publishes only whole files. The holder is a run long enough (two
+// thousand frames) to outlast that wait on any machine; it is stopped with SIGINT once the
+// second run has been refused.
+TEST_F(Interruption, ASecondRunIntoAHeldFolderIsRefused) {
+  const std::string args = longer_run(2000);
+  const fs::path status = scratch_ / "holder.status", pid = scratch_ / "holder.pid";
+  const std::string holder = "(SPHLAB_CACHE=" + quote(cache.string()) + " " + SPHLAB_BINARY +
+                             " " + args + " > /dev/null 2> " +
+                             quote((scratch_ / "holder.err").string()) + " & echo $! > " +
+                             quote(pid.string()) + "; wait $!; echo $? > " +
+                             quote(status.string()) + ") &";
+  ASSERT_EQ(std::system(holder.c_str()), 0);
+  const fs::path lock = out() / ".sphlab.lock";
+  for (int k = 0; k < 600 && !(fs::exists(lock) && fs::exists(pid)); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(lock)) << "the first run never took its folder";
+  const Outcome second = sphlab(args);
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_NE(second.err.find("in use by another sphlab run"), std::string::npos) << second.err;
+  const std::string stop = "kill -INT " + read(pid);
+  EXPECT_EQ(std::system(stop.c_str()), 0);
+  for (int k = 0; k < 1200 && !fs::exists(status); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(status)) << "the first run did not stop on SIGINT";
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line written whole
+  const int first = std::stoi(read(status));
+  EXPECT_TRUE(first == 130 || first == 0) << first << "\n" << read(scratch_ / "holder.err");
+  expect_whole_files("a held folder");
+  expect_clean_folder(Outcome{0, ""}, "a held folder", "roche");
 }
 
 // ---- Damaged relax-cache entries are rebuilt, never trusted ----
