@@ -343,8 +343,11 @@ class Interruption : public Program {
     const fs::path roche = scenes / "roche.toml";
     std::vector<std::string> overrides = tiny_run(roche);
     const Scene s = load_scene(roche, {});
-    overrides.back() = "time.end=" + std::to_string((s.start_time + frames * s.output_interval) /
-                                                    s.units.time);
+    // tiny_run's own end time, replaced rather than overridden twice.
+    std::replace_if(
+        overrides.begin(), overrides.end(),
+        [](const std::string& o) { return o.starts_with("time.end="); },
+        "time.end=" + std::to_string((s.start_time + frames * s.output_interval) / s.units.time));
     return run(roche, overrides);
   }
   // `sphlab ARGS` sent `signal` after `seconds` (timeout(1) passes on the exit status, 128 +
@@ -420,10 +423,14 @@ TEST_F(Interruption, ASecondRunIntoAHeldFolderIsRefused) {
   EXPECT_NE(second.err.find("in use by another sphlab run"), std::string::npos) << second.err;
   const std::string stop = "kill -INT " + read(pid);
   EXPECT_EQ(std::system(stop.c_str()), 0);
-  for (int k = 0; k < 1200 && !fs::exists(status); ++k)
+  // The status is whole once its line ends.
+  const auto status_written = [&] {
+    const std::string text = read(status);
+    return !text.empty() && text.back() == '\n';
+  };
+  for (int k = 0; k < 1200 && !status_written(); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(fs::exists(status)) << "the first run did not stop on SIGINT";
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the status line written whole
+  ASSERT_TRUE(status_written()) << "the first run did not stop on SIGINT";
   const int first = std::stoi(read(status));
   EXPECT_TRUE(first == 130 || first == 0) << first << "\n" << read(scratch_ / "holder.err");
   expect_whole_files("a held folder");
