@@ -38,6 +38,9 @@ struct Particles {
   std::vector<double> pressure;
   std::vector<double> sound_speed;
   std::vector<double> velocity_divergence;  // thesis eq. (57)
+  // div v at the start of the particle's step, for Cullen & Dehnen's switch
+  // (hydro/viscosity_switch.hpp); unread by the others.
+  std::vector<double> previous_velocity_divergence;
   std::vector<double> max_mu;               // max_j |mu_ij|, for the CFL condition (eq. 55-56)
   std::vector<double> potential;            // gravitational potential per unit mass, J/kg
   std::vector<std::uint32_t> neighbour_count;  // j != i with r_ij <= h_i (eq. 49's N_i)
@@ -73,7 +76,7 @@ inline constexpr auto particle_fields = std::make_tuple(
     &Particles::internal_energy_rate, &Particles::previous_internal_energy_rate,
     &Particles::velocity_correction, &Particles::energy_correction, &Particles::density,
     &Particles::pressure, &Particles::sound_speed, &Particles::velocity_divergence,
-    &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::omega,
+    &Particles::previous_velocity_divergence, &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::omega,
     &Particles::time_step,
     &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
     &Particles::body);

@@ -19,7 +19,7 @@ namespace {
 constexpr std::string_view magic{"sphlab checkpoint\n", 18};
 // Raised whenever the layout changes (a field added to what is written); a file of another
 // version is refused rather than misread.
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;
 constexpr std::uint32_t byte_order_mark = 0x01020304;
 // Beyond what any machine holds: a count above it is damage, refused before allocating.
 constexpr std::uint64_t max_elements = std::uint64_t{1} << 36;

@@ -231,6 +231,7 @@ int Simulation::initialise(bool internal_energy_from_eos, int max_relaxation_swe
   if (switch_on()) hydro::start_viscosity_switch(gas_, config_.hydro.viscosity_switch);
   update_tree(true);
   compute_forces(false);
+  if (switch_on()) hydro::remember_divergence(gas_);
   if (leapfrog())
     assign_steps();
   else

@@ -511,12 +511,14 @@ void read_viscosity(TableReader viscosity, HydroConfig& hydro) {
   hydro.viscosity.alpha = viscosity.number("alpha", 1.0, Range::non_negative());
   hydro.viscosity.beta = viscosity.number("beta", 2.0, Range::non_negative());
   hydro.viscosity.eta2 = viscosity.number("eta2", 0.01, Range::positive());
-  // The switch (Morris & Monaghan 1997, hydro/viscosity_switch.hpp): none, the thesis's
-  // constant alpha, by default; alpha_max defaults to alpha.
+  // The switch (hydro/viscosity_switch.hpp: Morris & Monaghan 1997, or Cullen & Dehnen 2010):
+  // none, the thesis's constant alpha, by default; alpha_max defaults to alpha.
   hydro::ViscositySwitch& s = hydro.viscosity_switch;
   s.kind = viscosity.choice<hydro::SwitchKind>(
       "switch", hydro::SwitchKind::none,
-      {{"none", hydro::SwitchKind::none}, {"morris_monaghan", hydro::SwitchKind::morris_monaghan}});
+      {{"none", hydro::SwitchKind::none},
+       {"morris_monaghan", hydro::SwitchKind::morris_monaghan},
+       {"cullen_dehnen", hydro::SwitchKind::cullen_dehnen}});
   s.alpha_min = viscosity.number("alpha_min", s.alpha_min, Range::non_negative());
   s.alpha_max = viscosity.number("alpha_max", hydro.viscosity.alpha, Range::non_negative());
   s.decay = viscosity.number("decay", s.decay, Range::positive());

@@ -57,6 +57,43 @@ TEST(ViscositySwitch, DecaysExponentiallyAndRisesUnderCompression) {
   EXPECT_GT(alpha, 0.99 * s.alpha_max);
 }
 
+// Cullen & Dehnen's indicator is the steepening of the compression: a compression that holds
+// steady, however strong, leaves alpha to decay, where Morris & Monaghan's source would hold it
+// near the cap; a compression steepening over a kernel faster than c^2 / h^2 raises it at once.
+TEST(ViscositySwitch, CullenDehnenIgnoresSteadyCompressionAndJumpsWhenItSteepens) {
+  const hydro::ViscositySwitch s{hydro::SwitchKind::cullen_dehnen, 0.1, 1.0, 0.2};
+  const double c = 2, h = 0.1, tau = h / (s.decay * c), dt = 0.01 * tau;
+  // Steady compression at 100 / tau: alpha decays from the cap exactly as exp(-t / tau) to
+  // alpha_loc = 0, held at the floor (round-off only: the integration is exact per step).
+  double alpha = 1.0;
+  for (int k = 0; k < 100; ++k)
+    alpha = hydro::evolved_alpha_cullen_dehnen(alpha, dt, -100 / tau, -100 / tau, c, h, s);
+  EXPECT_NEAR(alpha, std::exp(-1.0), 1e-13);
+  for (int k = 0; k < 1000; ++k)
+    alpha = hydro::evolved_alpha_cullen_dehnen(alpha, dt, -100 / tau, -100 / tau, c, h, s);
+  EXPECT_EQ(alpha, s.alpha_min);
+  // div v falling by c^2 / h^2 per unit time over one step: A = c^2, alpha_loc = alpha_max / 2,
+  // taken at once.
+  const double before = -1.0 / tau, after = before - (c * c / (h * h)) * dt;
+  EXPECT_NEAR(hydro::evolved_alpha_cullen_dehnen(s.alpha_min, dt, before, after, c, h, s),
+              0.5 * s.alpha_max, 1e-12);
+  // A far steeper fall in expanding gas (div v > 0 still) is no shock: alpha keeps decaying.
+  EXPECT_LT(hydro::evolved_alpha_cullen_dehnen(0.5, dt, 2 / tau, 1 / tau, c, h, s), 0.5);
+  // Cold gas (c = 0) and a steepening: the cap, and never beyond it or below the floor.
+  std::mt19937_64 random(2);
+  std::uniform_real_distribution<double> unit(0, 1);
+  EXPECT_EQ(hydro::evolved_alpha_cullen_dehnen(0.2, dt, -1, -2, 0, h, s), s.alpha_max);
+  for (int k = 0; k < 100000; ++k) {
+    const double a = s.alpha_min + (s.alpha_max - s.alpha_min) * unit(random);
+    const double step = std::pow(10.0, -6 + 9 * unit(random));
+    const double d0 = (unit(random) - 0.5) * std::pow(10.0, 4 * unit(random));
+    const double d1 = (unit(random) - 0.5) * std::pow(10.0, 4 * unit(random));
+    const double next = hydro::evolved_alpha_cullen_dehnen(a, step, d0, d1, c, h, s);
+    ASSERT_GE(next, s.alpha_min);
+    ASSERT_LE(next, s.alpha_max);
+  }
+}
+
 // A small Sod tube (Sod 1978; gamma = 5/3, rho 1 / 0.125, P 1 / 0.1) in a periodic box, dense
 // gas in |x| < 0.5: at t = 0.1 the shock from x = 0.5 stands at 0.5 + 1.8445 t = 0.684 (Toro's
 // star state) and the rarefaction's head at 0.5 - 1.29 t = 0.37, so |x| < 0.3 is still at rest.
@@ -65,14 +102,15 @@ struct Tube {
   Particles gas;
 };
 
-Tube sod_tube(const Integrator& integrator, double conductivity) {
+Tube sod_tube(const Integrator& integrator, double conductivity,
+              hydro::SwitchKind kind = hydro::SwitchKind::morris_monaghan) {
   Tube t;
   const int cells = 10;  // fcc cells per unit in the dense gas
   const double across = 0.8;  // 4 thin cells: room for 57 neighbours' support (1.5 cells)
   t.physics.eos = eos::IdealGas{5.0 / 3.0};
   t.physics.gravity.enabled = false;
   t.physics.hydro.kernels = {kernels::KernelName::cubic_spline, kernels::KernelName::cubic_spline};
-  t.physics.hydro.viscosity_switch = {hydro::SwitchKind::morris_monaghan, 0.1, 1.0, 0.2};
+  t.physics.hydro.viscosity_switch = {kind, 0.1, 1.0, 0.2};
   t.physics.hydro.conductivity = conductivity;
   t.physics.integrator = integrator;
   t.physics.timestep.courant = 0.2;
@@ -95,8 +133,10 @@ Tube sod_tube(const Integrator& integrator, double conductivity) {
   return t;
 }
 
-void expect_switch_rises_in_the_shock(const Integrator& integrator, const char* name) {
-  Tube t = sod_tube(integrator, 0);
+void expect_switch_rises_in_the_shock(const Integrator& integrator, const char* name,
+                                      hydro::SwitchKind kind = hydro::SwitchKind::morris_monaghan,
+                                      double least_in_the_shock = 0.3) {
+  Tube t = sod_tube(integrator, 0, kind);
   Simulation sim(t.physics, std::move(t.gas), {});
   sim.initialise(true);
   while (sim.time() < 0.1 - 1e-12) sim.step(0.1 - sim.time());
@@ -117,8 +157,10 @@ void expect_switch_rises_in_the_shock(const Integrator& integrator, const char* 
   // passage takes part of it back (measured 0.40 with each integrator). Three times the floor
   // shows the source at work. The rarefaction's smoothed head reaches |x| ~ 0.22 by t = 0.1, so
   // |x| < 0.15 is untouched gas, which keeps its floor but for the lattices' small start-up
-  // adjustment (measured 0.1005 to 0.1006).
-  EXPECT_GT(shocked, 0.3) << name;
+  // adjustment (measured 0.1005 to 0.1006). Cullen & Dehnen's alpha is not bounded by the
+  // density jump: it takes alpha_loc as the shock arrives (measured 0.78 with each integrator)
+  // and is exactly at its floor in the gas at rest, where div v does not change.
+  EXPECT_GT(shocked, least_in_the_shock) << name;
   EXPECT_LT(at_rest, 0.1 + 1e-3) << name;
 }
 
@@ -126,6 +168,14 @@ TEST(ViscositySwitch, RisesInAShockAndStaysAtItsFloorInGasAtRest) {
   expect_switch_rises_in_the_shock(LeapfrogIntegrator{}, "leapfrog");
   expect_switch_rises_in_the_shock(LeapfrogIntegrator{true}, "block leapfrog");
   expect_switch_rises_in_the_shock(BeemanIntegrator{}, "Beeman");
+}
+
+TEST(ViscositySwitch, CullenDehnenRisesInAShockAndStaysAtItsFloorInGasAtRest) {
+  // Twice Morris & Monaghan's 0.3: their bound (1 - rho_1 / rho_2) does not hold it.
+  const auto kind = hydro::SwitchKind::cullen_dehnen;
+  expect_switch_rises_in_the_shock(LeapfrogIntegrator{}, "leapfrog, C&D", kind, 0.6);
+  expect_switch_rises_in_the_shock(LeapfrogIntegrator{true}, "block leapfrog, C&D", kind, 0.6);
+  expect_switch_rises_in_the_shock(BeemanIntegrator{}, "Beeman, C&D", kind, 0.6);
 }
 
 TEST(Conductivity, ConservesEnergyInTheTubeToTheIntegratorsError) {

@@ -262,8 +262,9 @@ TEST_F(BadScene, RegionsMustLieInsideAPeriodicBoxWithoutOverlapping) {
 }
 
 TEST_F(BadScene, ViscositySwitchAndConductivityKeysAreChecked) {
-  expect_refused(sod_scene, "--set physics.viscosity.switch=cullen_dehnen",
-                 {"physics.viscosity.switch", R"("none")", R"("morris_monaghan")"});
+  expect_refused(sod_scene, "--set physics.viscosity.switch=balsara",
+                 {"physics.viscosity.switch", R"("none")", R"("morris_monaghan")",
+                  R"("cullen_dehnen")"});
   expect_refused(sod_scene,
                  "--set physics.viscosity.switch=morris_monaghan "
                  "--set physics.viscosity.alpha_min=0.5 --set physics.viscosity.alpha_max=0.2",

@@ -296,12 +296,12 @@ TEST(KelvinHelmholtzCase, TinyRunsGiveTheGrowthChecks) {
   EXPECT_TRUE(all_passed(conservation_case(context)));
 }
 
-// Evrard's collapse at N = 500 against a 400-shell reference: the thesis's SPH (its curves
-// reported) and the same kernels with alpha = 0.1, a viscosity switch's floor, whose curves are
-// held to the band at this N (0.15 (1e4 / 500)^(1/2) = 0.67 of |E_0|; measured 0.57). The
-// relaxation's drag left on in the run takes energy out: the energy checks see it. (At this
-// resolution 20 % too much gravity did not take the curves out of their band: a faster
-// collapse makes SPH's too soft bounce harder, and the curves' error is SPH's resolution.)
+// Evrard's collapse at N = 500 against a 400-shell reference: the thesis's SPH and the same
+// kernels with alpha = 0.1, a viscosity switch's floor (both constant alpha, so their curves
+// are reported against the bound of a lost collapse, not a switch's band). The relaxation's
+// drag left on in the run takes energy out: the energy checks see it. (At this resolution 20 %
+// too much gravity did not take the curves out of the bound: a faster collapse makes SPH's too
+// soft bounce harder, and the curves' error is SPH's resolution.)
 TEST(EvrardCase, PassesAndFailsWithTheDragLeftOn) {
   EvrardSettings small;
   small.resolutions = {500};

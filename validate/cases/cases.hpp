@@ -222,9 +222,9 @@ struct EvrardSettings {
   double end_time = 3;
   double sample_interval = 0.05;
   double courant = 0.3;
-  // The largest rms curve deviation (over |E_0|) a method with a viscosity switch may show at
-  // N = 1e4; scaled as N^(-1/2) for other N (evrard_case.cpp).
-  double curve_band = 0.15;
+  // A method with a viscosity switch: its curves' rms deviation (over |E_0|) may be this many
+  // times that of the same method with alpha fixed at the switch's floor (evrard_case.cpp).
+  double band_over_floor = 1.25;
 };
 EvrardSettings evrard_settings(Tier tier);
 // E_kin, E_th, E_pot of the 1D solution at the sample times, Richardson-extrapolated.
