@@ -28,6 +28,7 @@ struct BoundSet {
   std::vector<std::size_t> members;
   double mass = 0;
   int iterations = 0;
+  Vec3 centre = Vec3::Zero();
   Vec3 centre_velocity = Vec3::Zero();
 };
 
@@ -66,6 +67,8 @@ BoundSet bound_set(const State& state, std::uint16_t body) {
     if (converged) {
       result.mass = total;
       result.centre_velocity = v_cm;
+      for (std::size_t k = 0; k < x.size(); ++k) result.centre += m[k] * x[k];
+      result.centre /= total;
       break;
     }
   }
@@ -78,27 +81,41 @@ BoundSet bound_set(const State& state, std::uint16_t body) {
 BoundMass bound_mass(const State& state, std::uint16_t body) {
   const BoundSet set = bound_set(state, body);
   return {.mass = set.mass, .particles = set.members.size(), .iterations = set.iterations,
-          .centre_velocity = set.centre_velocity};
+          .centre = set.centre, .centre_velocity = set.centre_velocity};
 }
 
-OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body) {
-  const BoundSet planet = bound_set(state, planet_body);
-  OrbitingMass result;
-  if (planet.members.empty()) return result;
-  Vec3 centre = Vec3::Zero();
-  for (std::size_t i : planet.members) centre += state.mass[i] * state.position[i];
-  centre /= planet.mass;
+Planet planet_of(const State& state, std::uint16_t body) {
+  const BoundSet set = bound_set(state, body);
+  Planet planet;
+  planet.bound = {.mass = set.mass, .particles = set.members.size(),
+                  .iterations = set.iterations, .centre = set.centre,
+                  .centre_velocity = set.centre_velocity};
   std::vector<std::pair<double, double>> distance_and_mass;
-  distance_and_mass.reserve(planet.members.size());
-  for (std::size_t i : planet.members)
-    distance_and_mass.emplace_back((state.position[i] - centre).norm(), state.mass[i]);
+  distance_and_mass.reserve(set.members.size());
+  for (std::size_t i : set.members)
+    distance_and_mass.emplace_back((state.position[i] - set.centre).norm(), state.mass[i]);
   std::sort(distance_and_mass.begin(), distance_and_mass.end());
   double enclosed = 0;
   for (const auto& [distance, mass] : distance_and_mass) {
     enclosed += mass;
-    result.planet_radius = distance;
-    if (enclosed >= 0.95 * planet.mass) break;
+    planet.radius = distance;
+    if (enclosed >= 0.95 * set.mass) break;
   }
+  return planet;
+}
+
+bool merged_into(const BoundMass& remnant, const Planet& planet) {
+  return remnant.particles > 0 && planet.bound.particles > 0 &&
+         (remnant.centre - planet.bound.centre).norm() < planet.radius;
+}
+
+OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body) {
+  const Planet p = planet_of(state, planet_body);
+  const BoundMass& planet = p.bound;
+  OrbitingMass result;
+  if (planet.particles == 0) return result;
+  const Vec3& centre = planet.centre;
+  result.planet_radius = p.radius;
   result.planet_mass = planet.mass;
   result.roche_limit =
       analytic::roche_coefficient(analytic::RocheSatellite::fluid) * result.planet_radius;

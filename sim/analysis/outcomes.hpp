@@ -32,6 +32,7 @@ struct BoundMass {
   double mass = 0;       // kg of the self-bound set
   std::size_t particles = 0;
   int iterations = 0;    // passes until no particle left the set
+  Vec3 centre = Vec3::Zero();           // centre of mass of the bound set
   Vec3 centre_velocity = Vec3::Zero();  // of the bound set
 };
 
@@ -45,11 +46,23 @@ struct BoundMass {
 // Removal is one-way, as in SUBFIND and the giant-impact literature (Canup 2004).
 BoundMass bound_mass(const State& state, std::uint16_t body);
 
+// A body's self-bound set (bound_mass) and its size: the radius about its centre of mass that
+// encloses 95 % of the set's mass, so that a thin disc or a few strays of its own material do
+// not inflate it.
+struct Planet {
+  BoundMass bound;
+  double radius = 0;  // m
+};
+Planet planet_of(const State& state, std::uint16_t body);
+
+// Whether a body's self-bound set has merged into `planet`: its centre of mass lies within the
+// planet's radius. Such a set is still self-bound (a merged impactor's matter moves with the
+// planet and keeps together), but it is part of the planet, not a remnant of its own.
+bool merged_into(const BoundMass& remnant, const Planet& planet);
+
 // The gas in orbit about a planet beyond its fluid Roche limit: what can gather into a moon
 // (the giant impact's orbiting clump and the outer disc, Canup 2004) rather than fall back or
-// be torn apart. The planet is the self-bound set of `planet_body` (bound_mass above); its
-// radius R_p encloses 95 % of that mass about its centre of mass, so that a thin disc of its own
-// material does not inflate it; the Roche limit is the fluid one of a satellite as dense as the
+// be torn apart. The planet is planet_of(`planet_body`) above, R_p its radius; the Roche limit is the fluid one of a satellite as dense as the
 // planet, 2.44 R_p (sim/analytic/roche.hpp). Counted is every gas particle, of any body, farther
 // than the limit from the planet's centre whose two-body energy with the planet is negative,
 //   (1/2) |v - v_p|^2 - G M_p / sqrt(r^2 + eps^2) < 0.

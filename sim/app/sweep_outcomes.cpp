@@ -85,8 +85,23 @@ nlohmann::json measure_member(const fs::path& run_folder) {
                                    [&](const BodySpec& b) { return b.name == want.bound_body; });
     const auto index = static_cast<std::uint16_t>(body - scene.bodies.begin());
     const analysis::BoundMass bound = analysis::bound_mass(state, index);
-    outcomes["bound_fraction"] = bound.mass / body->mass;
-    outcomes["bound_mass"] = bound.mass;
+    // A remnant whose centre lies inside another body has merged into it (a head-on impactor
+    // sits inside the planet, self-bound still): it is reported as merged mass, not as a
+    // remnant of its own.
+    double merged = 0;
+    bool other_bodies = false;
+    for (std::size_t other = 0; other < scene.bodies.size(); ++other) {
+      const auto other_index = static_cast<std::uint16_t>(other);
+      if (other_index == index ||
+          std::find(state.body.begin(), state.body.end(), other_index) == state.body.end())
+        continue;
+      other_bodies = true;
+      if (merged == 0 && analysis::merged_into(bound, analysis::planet_of(state, other_index)))
+        merged = bound.mass;
+    }
+    outcomes["bound_fraction"] = (bound.mass - merged) / body->mass;
+    outcomes["bound_mass"] = bound.mass - merged;
+    if (other_bodies) outcomes["merged_mass"] = merged;
   }
   if (!want.orbited_body.empty()) {
     const auto body = std::find_if(scene.bodies.begin(), scene.bodies.end(),

@@ -106,6 +106,22 @@ TEST_F(OrbitingMassOf, NothingWhenTheClumpHasMergedFallsWithinTheLimitOrEscapes)
   EXPECT_EQ(orbiting_mass(with_clump(7 * R, 2 * std::sqrt(2.0) * circular(7 * R)), 0).particles, 0u);
 }
 
+TEST_F(OrbitingMassOf, AClumpInsideThePlanetHasMergedOneOutsideHasNot) {
+  // Self-bound either way (the clump is cold and moves as one), so only its place tells.
+  const State inside = with_clump(0.5 * R, 0);
+  const BoundMass merged = bound_mass(inside, 1);
+  EXPECT_EQ(merged.particles, 200u);
+  EXPECT_NEAR((merged.centre - Vec3(0.5 * R, 0, 0)).norm(), 0, 0.05 * r);
+  EXPECT_TRUE(merged_into(merged, planet_of(inside, 0)));
+  // Just outside the planet's 95 % radius (0.983 R), at 1.2 R, and far out on its orbit.
+  for (const double distance : {1.2 * R, 7 * R}) {
+    const State outside = with_clump(distance, circular(distance));
+    EXPECT_FALSE(merged_into(bound_mass(outside, 1), planet_of(outside, 0))) << distance / R;
+  }
+  // An empty remnant merges into nothing.
+  EXPECT_FALSE(merged_into(BoundMass{}, planet_of(inside, 0)));
+}
+
 TEST(Outcomes, HotCloudHasNoBoundMass) {
   std::mt19937_64 rng(11);
   State s;
