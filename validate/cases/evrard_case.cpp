@@ -77,14 +77,14 @@ Particles evrard_sphere(std::size_t particles, double neighbours, Fault fault) {
 // floor (beta scaled with it, as the switch scales it): what the curves are at this resolution
 // when the viscosity does nothing but its floor, the yardstick of the switch's band.
 HydroMethod at_switch_floor(const HydroMethod& method) {
-  HydroMethod floor = method;
+  HydroMethod fixed = method;
   const hydro::ViscositySwitch& s = method.hydro.viscosity_switch;
-  floor.name = method.name + "_floor";
-  floor.label = fmt::format("{}, alpha fixed at {:g}", method.label, s.alpha_min);
-  floor.hydro.viscosity_switch = {};
-  floor.hydro.viscosity.alpha = s.alpha_min;
-  floor.hydro.viscosity.beta = method.hydro.viscosity.beta * s.alpha_min / s.alpha_max;
-  return floor;
+  fixed.name = method.name + "_floor";
+  fixed.label = fmt::format("{}, alpha fixed at {:g}", method.label, s.alpha_min);
+  fixed.hydro.viscosity_switch = {};
+  fixed.hydro.viscosity.alpha = s.alpha_min;
+  fixed.hydro.viscosity.beta = method.hydro.viscosity.beta * s.alpha_min / s.alpha_max;
+  return fixed;
 }
 
 std::vector<double> sample_times(const EvrardSettings& settings) {
@@ -378,17 +378,18 @@ report::Case evrard_case(Context& context, const EvrardSettings& settings) {
     // constant alpha = 1 0.77, against the floor's 0.58), so the band is reported there.
     const bool switched = method.hydro.viscosity_switch.on();
     const bool band_is_target = switched && finest.particles >= 10000;
-    EvrardRun floor;
+    EvrardRun at_floor;
     if (switched)
-      floor = evrard_run(context, settings, at_switch_floor(method), finest.particles, reference,
-                         false);
-    const double band = switched && floor.reached_end ? settings.band_over_floor * floor.deviation()
-                                                      : report::not_a_number;
+      at_floor = evrard_run(context, settings, at_switch_floor(method), finest.particles, reference,
+                            false);
+    const double band = switched && at_floor.reached_end
+                            ? settings.band_over_floor * at_floor.deviation()
+                            : report::not_a_number;
     if (switched)
       convergence.series.push_back(points(fmt::format("{}, alpha fixed at {:g}", method.label,
                                                       method.hydro.viscosity_switch.alpha_min),
-                                          {static_cast<double>(floor.particles)},
-                                          {floor.deviation()}));
+                                          {static_cast<double>(at_floor.particles)},
+                                          {at_floor.deviation()}));
     const double peak_kinetic = *std::max_element(finest.kinetic.begin(), finest.kinetic.end());
     const double peak_kinetic_1d =
         *std::max_element(reference.kinetic.begin(), reference.kinetic.end());
@@ -408,22 +409,20 @@ report::Case evrard_case(Context& context, const EvrardSettings& settings) {
                        "for the shock's own dissipation and no more (constant alpha = 1 more "
                        "than doubles it at N = 1e4); the 1D reference is closer than {:.1e}",
                        band, settings.band_over_floor, method.hydro.viscosity_switch.alpha_min,
-                       floor.deviation(), floor.particles, floor.seconds,
+                       at_floor.deviation(), at_floor.particles, at_floor.seconds,
                        reference.uncertainty)
-                 : switched
-                     ? fmt::format(
-                           "reported against the band {:.3f} ({:g} x its floor's {:.3f}), not "
-                           "held to it below N = 1e4: with the kernel spanning half the radius "
-                           "the cold infall converges across it faster than sound crosses it, "
-                           "and every switch measured sits near its cap; the bound fails only "
-                           "a run that loses the collapse altogether",
-                           band, settings.band_over_floor, floor.deviation())
-                     : std::string(
-                           "reported, not a target: a constant alpha acts on every approaching "
-                           "pair, and the whole infall converges, so at alpha = 1 it turns the "
-                           "collapse's kinetic energy into heat long before any shock (0.50 at "
-                           "N = 1e4 against 0.23 at alpha = 0.1, beta = 0.2, measured); the "
-                           "bound fails only a run that loses the collapse altogether"),
+             : switched
+                 ? fmt::format("reported against the band {:.3f} ({:g} x its floor's {:.3f}), not "
+                               "held to it below N = 1e4: with the kernel spanning half the radius "
+                               "the cold infall converges across it faster than sound crosses it, "
+                               "and every switch measured sits near its cap; the bound fails only "
+                               "a run that loses the collapse altogether",
+                               band, settings.band_over_floor, at_floor.deviation())
+                 : std::string("reported, not a target: a constant alpha acts on every approaching "
+                               "pair, and the whole infall converges, so at alpha = 1 it turns the "
+                               "collapse's kinetic energy into heat long before any shock (0.50 at "
+                               "N = 1e4 against 0.23 at alpha = 0.1, beta = 0.2, measured); the "
+                               "bound fails only a run that loses the collapse altogether"),
          .verdict = fmt::format(
              "{}: rms deviation E_kin {:.3f}, E_th {:.3f}, E_pot {:.3f} of |E_0| at N = {} "
              "(largest pointwise {:.2f}); E_kin peaks at {:.3f} against the 1D solution's "
@@ -431,9 +430,9 @@ report::Case evrard_case(Context& context, const EvrardSettings& settings) {
              method.label, finest.kinetic_deviation, finest.thermal_deviation,
              finest.potential_deviation, finest.particles, finest.largest_deviation, peak_kinetic,
              peak_kinetic_1d,
-             switched ? fmt::format("; at the floor's fixed alpha {:.3f}", floor.deviation())
+             switched ? fmt::format("; at the floor's fixed alpha {:.3f}", at_floor.deviation())
                       : std::string(": constant alpha dissipates the infall")),
-         .seconds = finest.seconds + floor.seconds,
+         .seconds = finest.seconds + at_floor.seconds,
          .noise = 0.2}));
     c.checks.back().plot_data = {points(method.name + " deviation", n_axis, deviation)};
 
@@ -454,21 +453,24 @@ report::Case evrard_case(Context& context, const EvrardSettings& settings) {
       convergence_caption += fmt::format("{}: slope {:.2f}. ", method.name, order);
     }
   }
-  c.checks.insert(c.checks.begin(), make_check(
-      {.name = "reference_uncertainty",
-       .metric = fmt::format("1D reference: largest change of the Richardson-extrapolated energy "
-                             "curves from {} to {} shells, over |E_0|",
-                             reference.shells / 2, reference.shells),
-       .value = reference.uncertainty,
-       .tolerance = 0.1 * closest_deviation,
-       .reason = fmt::format(
-           "a tenth of the smallest curve deviation of any SPH run here ({:.3f}): the "
-           "reference must be ten times closer to the converged solution than what it judges; "
-           "the unextrapolated curves at {} shells are {:.1e} from the extrapolation (first "
-           "order)",
-           closest_deviation, reference.shells, reference.first_order_error),
-       .seconds = reference.seconds,
-       .noise = 0.2}));
+  c.checks.insert(
+      c.checks.begin(),
+      make_check(
+          {.name = "reference_uncertainty",
+           .metric =
+               fmt::format("1D reference: largest change of the Richardson-extrapolated energy "
+                           "curves from {} to {} shells, over |E_0|",
+                           reference.shells / 2, reference.shells),
+           .value = reference.uncertainty,
+           .tolerance = 0.1 * closest_deviation,
+           .reason = fmt::format(
+               "a tenth of the smallest curve deviation of any SPH run here ({:.3f}): the "
+               "reference must be ten times closer to the converged solution than what it judges; "
+               "the unextrapolated curves at {} shells are {:.1e} from the extrapolation (first "
+               "order)",
+               closest_deviation, reference.shells, reference.first_order_error),
+           .seconds = reference.seconds,
+           .noise = 0.2}));
   const auto peak = [](const std::vector<double>& v, bool lowest) {
     const auto at =
         lowest ? std::min_element(v.begin(), v.end()) : std::max_element(v.begin(), v.end());
