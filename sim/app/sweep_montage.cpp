@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -38,9 +39,10 @@ Tile tile_of(const fs::path& sweep_folder, const nlohmann::json& member) {
   tile.title = member.value("label", std::string("member"));
   const std::string state = member.value("state", "");
   if (state == "failed")
-    tile.title += ": failed" + (member.contains("message")
-                                    ? " (" + member["message"].get<std::string>().substr(0, 60) + ")"
-                                    : std::string());
+    tile.title +=
+        ": failed" + (member.contains("message")
+                          ? " (" + member["message"].get<std::string>().substr(0, 60) + ")"
+                          : std::string());
   const fs::path run = sweep_folder / member.value("folder", std::string());
   tile.frames = io::list_frames(run);
   if (tile.frames.empty()) return tile;
@@ -67,11 +69,13 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   const Stopwatch clock;
   std::vector<Tile> tiles;
   for (const auto& member : manifest["members"]) tiles.push_back(tile_of(sweep_folder, member));
-  const auto first = std::find_if(tiles.begin(), tiles.end(), [](const Tile& t) { return !t.frames.empty(); });
+  const auto first =
+      std::find_if(tiles.begin(), tiles.end(), [](const Tile& t) { return !t.frames.empty(); });
   if (first == tiles.end())
-    throw std::runtime_error(fmt::format("{}: no member has frame data to film a montage from",
-                                         sweep_folder.string()));
-  const fs::path first_run = sweep_folder / manifest["members"][first - tiles.begin()]["folder"].get<std::string>();
+    throw std::runtime_error(
+        fmt::format("{}: no member has frame data to film a montage from", sweep_folder.string()));
+  const fs::path first_run =
+      sweep_folder / manifest["members"][first - tiles.begin()]["folder"].get<std::string>();
   const io::FrameDataRun reference = io::read_run_record(first_run);
 
   MontageResult result;
@@ -110,26 +114,51 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   video.height = result.height;
   video.fps = reference.fps;
   render::VideoEncoder encoder(video);
-  render::Image picture{result.width, result.height,
-                        std::vector<std::uint8_t>(static_cast<std::size_t>(result.width) * result.height * 4)};
+  // Three stages on their own threads, one frame apart: reading and re-filming frame k + 1's
+  // frame data, drawing frame k, encoding frame k - 1. Each stage is serial in itself (the
+  // frame-data reader's HDF5 is used by one thread at a time, the renderer's context by this
+  // one, the encoder's by one task at a time), so the montage is as it was, only sooner.
+  const auto views_of = [&](std::size_t k) {
+    std::vector<render::FrameView> views(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+      Tile& t = tiles[i];
+      if (!t.frames.empty())
+        views[i] =
+            t.views->refilm(io::read_frame(t.frames[std::min(k, t.frames.size() - 1)]), false);
+      else
+        views[i].camera = render::Camera{};
+    }
+    return views;
+  };
+  const auto blank = [&] {
+    return render::Image{
+        result.width, result.height,
+        std::vector<std::uint8_t>(static_cast<std::size_t>(result.width) * result.height * 4)};
+  };
+  render::Image pictures[2] = {blank(), blank()};
+  std::future<std::vector<render::FrameView>> next_views =
+      std::async(std::launch::async, views_of, std::size_t{0});
+  std::future<void> encoding;
   for (std::size_t k = 0; k < frame_count; ++k) {
+    const std::vector<render::FrameView> views = next_views.get();
+    if (k + 1 < frame_count) next_views = std::async(std::launch::async, views_of, k + 1);
+    // The other picture is the one being encoded; this one's encoding ended before that began.
+    render::Image& picture = pictures[k % 2];
     std::fill(picture.rgba.begin(), picture.rgba.end(), 0);
     for (int i = 0; i < n; ++i) {
-      Tile& t = tiles[i];
+      const Tile& t = tiles[i];
       render::RenderSettings s = settings;
       s.overlay.title = t.title;
       s.overlay.time_label = &t == &clock_tile;  // one time for all: the frames share it
-      render::FrameView view;
-      if (!t.frames.empty())
-        view = t.views->refilm(io::read_frame(t.frames[std::min(k, t.frames.size() - 1)]), false);
-      else
-        view.camera = render::Camera{};
-      blit(renderer.draw(view, s), picture, (i % result.columns) * tile_width,
+      blit(renderer.draw(views[i], s), picture, (i % result.columns) * tile_width,
            (i / result.columns) * tile_height);
     }
-    encoder.write_frame(picture);
     if (k == still) render::write_png(sweep_folder / "sweep.png", picture);
+    if (encoding.valid()) encoding.get();
+    encoding =
+        std::async(std::launch::async, [&encoder, &picture] { encoder.write_frame(picture); });
   }
+  if (encoding.valid()) encoding.get();
   encoder.finish();
   result.frames = static_cast<int>(frame_count);
   result.seconds = clock.seconds();
