@@ -1,7 +1,7 @@
 # What the render thread is given of a simulation, as a library of its own so that tests can
 # check it without running the program.
 add_library(sphlab_frame_views STATIC frame_view.cpp)
-target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render sphlab_frame_data)
+target_link_libraries(sphlab_frame_views PUBLIC sphlab_sim sphlab_render_core sphlab_frame_data)
 
 # What a run checks and holds before it starts (thread and memory limits, its locked output
 # folder), as a library of its own so that tests can exercise it without running the program.
@@ -35,8 +35,11 @@ add_executable(sphlab
   sweep_command.cpp
   sweep_montage.cpp
 )
-target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render sphlab_validation CLI11::CLI11
-                      fmt::fmt)
+# The renderer and encoder are not linked: render/media.hpp loads them from the plugin
+# sphlab_media when a command first draws, so the plugin is built with the program.
+target_link_libraries(sphlab PRIVATE sphlab_sim sphlab_io sphlab_render_core sphlab_validation
+                      CLI11::CLI11 fmt::fmt)
+add_dependencies(sphlab sphlab_media)
 target_compile_definitions(sphlab PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}"
                                    SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sphlab PRIVATE sphlab_frame_views sphlab_run_support sphlab_sweep)

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "render/bench.hpp"
+#include "render/media.hpp"
 #include "sim/app/bench_gravity.hpp"
 #include "sim/app/bench_step.hpp"
 #include "sim/app/bench_timesteps.hpp"
@@ -24,7 +24,7 @@ struct RenderBenchCommand {
 void run_render_bench(RenderBenchCommand command) {
   command.options.mode = command.mode == "column" ? render::ColourMode::column_density
                                                   : render::ColourMode::sprites;
-  const render::RenderBenchResult r = render::bench_render(command.options);
+  const render::RenderBenchResult r = render::run_render_bench(command.options);
   if (command.json)
     fmt::print("{{\"bench\": \"render\", \"n\": {}, \"width\": {}, \"height\": {}, \"mode\": "
                "\"{}\", \"trail_frames\": {}, \"frames\": {}, \"threads\": {}, \"render_fps\": "

@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 
 #include "common/stopwatch.hpp"
 #include "common/text.hpp"
-#include "render/movie_pipeline.hpp"
-#include "render/particle_renderer.hpp"
-#include "render/png_writer.hpp"
+#include "render/media.hpp"
 #include "render/trails.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/app/progress_display.hpp"
@@ -135,7 +134,7 @@ std::size_t nearest_frame(const Scene& scene, double time, std::size_t count) {
 // smoothing through every earlier frame).
 render::Image draw_still(Refilm& r, std::size_t k) {
   const render::RenderSettings& s = r.settings;
-  render::ParticleRenderer renderer(s.width, s.height);
+  const std::unique_ptr<render::FrameDrawer> renderer = render::open_renderer(s.width, s.height);
   std::optional<render::TrailHistory> trails;
   if (s.trail_frames > 0) trails.emplace(s.trail_frames);
   const bool first_fixes_range = s.mode == render::ColourMode::column_density && s.column.automatic;
@@ -149,8 +148,8 @@ render::Image draw_still(Refilm& r, std::size_t k) {
     }
     const render::FrameView frame =
         r.views.refilm(j == 0 ? std::move(r.first) : io::read_frame(r.frames[j]), r.new_camera);
-    if (j == k) return trails ? renderer.draw(frame, s, *trails) : renderer.draw(frame, s);
-    if (j == 0 && first_fixes_range) renderer.draw(frame, s);
+    if (j == k) return trails ? renderer->draw(frame, s, *trails) : renderer->draw(frame, s);
+    if (j == 0 && first_fixes_range) renderer->draw(frame, s);
     if (in_trail) trails->remember(frame);
   }
   throw std::logic_error("draw_still: the frame was not reached");
@@ -161,7 +160,7 @@ int write_still(const RenderOptions& options, Refilm& r) {
   const double time = *options.still * r.scene.units.time;
   const std::size_t k = nearest_frame(r.scene, time, r.frames.size());
   const render::Image image = draw_still(r, k);
-  render::write_png(*options.png, image);
+  render::save_png(*options.png, image);
   fmt::print("sphlab: wrote {} ({}x{}, frame {} of {} at t = {:.4g} {}) in {:.2f} s\n",
              options.png->string(), image.width, image.height, k, r.frames.size(),
              (r.scene.start_time + k * r.scene.output_interval) / r.scene.units.time,
@@ -179,7 +178,7 @@ int write_movie(const RenderOptions& options, Refilm& r) {
   movie.video.fps = r.scene.fps;
   movie.video.output = folder / (r.scene.file.stem().string() + ".mp4");
   if (r.scene.render.write_frames) movie.frame_folder = folder / "frames";
-  render::MoviePipeline pipeline(movie);
+  const std::unique_ptr<render::MovieSink> pipeline = render::open_movie(movie);
 
   ProgressDisplay display(r.scene.units);
   const Stopwatch clock;
@@ -190,16 +189,16 @@ int write_movie(const RenderOptions& options, Refilm& r) {
     io::FrameRecord record = k == 0 ? std::move(r.first) : io::read_frame(r.frames[k]);
     reading += read_clock.seconds();
     const double time = record.view.time;
-    pipeline.submit(r.views.refilm(std::move(record), r.new_camera));
+    pipeline->submit(r.views.refilm(std::move(record), r.new_camera));
     const double wall = clock.seconds();
     display.show(fmt::format("frame {} / {}  t = {:.4g} {}  wall {}  ETA {}", k + 1, total,
                              time / r.scene.units.time, r.scene.units.time_name,
                              format_clock(wall), format_clock(wall * (total - k - 1) / (k + 1))),
                  wall, k + 1 == total);
   }
-  pipeline.finish();
+  pipeline->finish();
   display.finish();
-  const render::PipelineStats stats = pipeline.stats();
+  const render::PipelineStats stats = pipeline->stats();
   fmt::print("sphlab: wrote {} ({} frames, {:.1f} s at {} fps) from {}'s frame data in {:.1f} s\n"
              "  reading {:.1f} s, render {:.1f} frames/s, encode {:.1f} frames/s\n",
              movie.video.output.string(), stats.frames_done, stats.frames_done / double(r.scene.fps),

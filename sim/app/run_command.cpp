@@ -5,11 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "common/stopwatch.hpp"
 #include "common/text.hpp"
-#include "render/movie_pipeline.hpp"
+#include "render/media.hpp"
 #include "sim/analytic/jeans.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/app/progress_display.hpp"
@@ -64,7 +65,7 @@ constexpr double progress_refresh_seconds = 0.25;
 
 // Submits the stored frames 0 .. count - 1 as the run filmed them (their stored cameras).
 void film_stored_frames(const std::filesystem::path& folder, int count, FrameViews& views,
-                        render::MoviePipeline& pipeline, ProgressDisplay& display) {
+                        render::MovieSink& pipeline, ProgressDisplay& display) {
   const Stopwatch clock;
   for (int k = 0; k < count; ++k) {
     pipeline.submit(views.refilm(io::read_frame(io::frame_path(folder, k)), false));
@@ -258,8 +259,8 @@ int run_command(const RunOptions& options) {
   movie.video.fps = scene.fps;
   movie.video.output = folder / (stem + ".mp4");
   if (options.frames || scene.render.write_frames) movie.frame_folder = folder / "frames";
-  std::optional<render::MoviePipeline> pipeline;
-  if (!film_at_end) pipeline.emplace(movie);
+  std::unique_ptr<render::MovieSink> pipeline;
+  if (!film_at_end) pipeline = render::open_movie(movie);
   std::optional<DiagnosticsCsv> csv;
   std::optional<StepLog> step_log;
   if (checkpoint) {
@@ -393,7 +394,7 @@ int run_command(const RunOptions& options) {
   report(sim, true);
   display.finish();
   if (film_at_end) {
-    pipeline.emplace(movie);
+    pipeline = render::open_movie(movie);
     film_stored_frames(folder, frames, views, *pipeline, display);
   }
   pipeline->finish();

@@ -11,9 +11,7 @@
 #include <vector>
 
 #include "common/stopwatch.hpp"
-#include "render/particle_renderer.hpp"
-#include "render/png_writer.hpp"
-#include "render/video_encoder.hpp"
+#include "render/media.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/io/frame_data.hpp"
 #include "sim/scene/scene.hpp"
@@ -92,7 +90,7 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   settings.overlay.colour_bar = false;
   settings.overlay.scale_bar = false;
   settings.trail_frames = 0;  // trails need every tile's history; the montage is for comparing
-  render::ParticleRenderer renderer(tile_width, tile_height);
+  const std::unique_ptr<render::FrameDrawer> renderer = render::open_renderer(tile_width, tile_height);
 
   std::size_t frame_count = 0;
   for (const Tile& t : tiles) frame_count = std::max(frame_count, t.frames.size());
@@ -109,7 +107,7 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   video.width = result.width;
   video.height = result.height;
   video.fps = reference.fps;
-  render::VideoEncoder encoder(video);
+  const std::unique_ptr<render::FrameEncoder> encoder = render::open_encoder(video);
   render::Image picture{result.width, result.height,
                         std::vector<std::uint8_t>(static_cast<std::size_t>(result.width) * result.height * 4)};
   for (std::size_t k = 0; k < frame_count; ++k) {
@@ -124,13 +122,13 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
         view = t.views->refilm(io::read_frame(t.frames[std::min(k, t.frames.size() - 1)]), false);
       else
         view.camera = render::Camera{};
-      blit(renderer.draw(view, s), picture, (i % result.columns) * tile_width,
+      blit(renderer->draw(view, s), picture, (i % result.columns) * tile_width,
            (i / result.columns) * tile_height);
     }
-    encoder.write_frame(picture);
-    if (k == still) render::write_png(sweep_folder / "sweep.png", picture);
+    encoder->write_frame(picture);
+    if (k == still) render::save_png(sweep_folder / "sweep.png", picture);
   }
-  encoder.finish();
+  encoder->finish();
   result.frames = static_cast<int>(frame_count);
   result.seconds = clock.seconds();
   return result;

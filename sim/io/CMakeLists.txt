@@ -20,5 +20,5 @@ add_library(sphlab_frame_data STATIC
   frame_data_series.cpp
 )
 target_include_directories(sphlab_frame_data PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphlab_frame_data PUBLIC sphlab_io sphlab_render fmt::fmt)
+target_link_libraries(sphlab_frame_data PUBLIC sphlab_io sphlab_render_core fmt::fmt)
 target_compile_definitions(sphlab_frame_data PRIVATE SPHLAB_VERSION="${PROJECT_VERSION}")

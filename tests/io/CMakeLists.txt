@@ -24,4 +24,4 @@ add_dependencies(test_restart sphlab)
 # It draws frames with Mesa, so it carries the render tests' sanitizer suppressions for Mesa.
 sphlab_test(test_frame_data LABEL unit
   SOURCES test_frame_data.cpp ${PROJECT_BINARY_DIR}/tests/render/sanitizer_suppressions.cpp
-  LIBS sphlab_frame_views sphlab_frame_data)
+  LIBS sphlab_frame_views sphlab_frame_data sphlab_render)
