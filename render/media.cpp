@@ -24,10 +24,11 @@ std::filesystem::path plugin_path() {
 
 const MediaApi* load() {
   const std::filesystem::path path = plugin_path();
-  // RTLD_NOW: a library missing a symbol fails here, with the loader's message, rather than
-  // at its first call on the render thread. Never closed: its objects live as long as the
-  // program.
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // Lazy binding, as the program's own libraries are bound: binding all of OSMesa's and libav's
+  // functions at once (RTLD_NOW) is a large share of a short run's time. The plugin is linked
+  // with every symbol resolved (-z defs), so a missing one means a broken installation. Never
+  // closed: its objects live as long as the program.
+  void* handle = ::dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
   if (handle == nullptr)
     throw std::runtime_error("cannot load the renderer: " + std::string(::dlerror()));
   using Entry = const MediaApi* (*)();

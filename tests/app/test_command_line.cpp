@@ -104,6 +104,31 @@ TEST_F(CommandLine, RunIntoAFolderAnotherRunHoldsIsRefusedAtOnce) {
   EXPECT_EQ(entries, 1u);
 }
 
+// The renderer and encoder are a plugin beside the program, loaded when a command first draws:
+// a copy of the program without it still refuses bad input and prints its help, and a command
+// that draws fails as the renderer failing does (exit 1, one line naming the plugin).
+TEST_F(CommandLine, CommandsThatDrawNothingRunWithoutTheRenderer) {
+  const fs::path lone = scratch_ / "lone" / "sphlab";
+  fs::create_directories(lone.parent_path());
+  fs::copy_file(SPHLAB_BINARY, lone);
+  const auto run = [&](const std::string& args) {
+    const std::string command = quote(lone.string()) + " " + args + " > " +
+                                quote((scratch_ / "stdout.txt").string()) + " 2> " +
+                                quote((scratch_ / "stderr.txt").string());
+    const int status = std::system(command.c_str());
+    stderr_ = read(scratch_ / "stderr.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run("--help"), 0) << stderr_;
+  EXPECT_EQ(run(run_roche("--set resolution.particles=nan")), 2) << stderr_;
+  EXPECT_NE(stderr_.find("resolution.particles"), std::string::npos) << stderr_;
+  EXPECT_FALSE(fs::exists(out()));
+  EXPECT_EQ(run("bench render --n 100 --width 64 --height 64 --frames 1 --no-encode"), 1) << stderr_;
+  EXPECT_NE(stderr_.find("cannot load the renderer"), std::string::npos) << stderr_;
+  EXPECT_NE(stderr_.find("libsphlab_media.so"), std::string::npos) << stderr_;
+  EXPECT_EQ(std::count(stderr_.begin(), stderr_.end(), '\n'), 1) << stderr_;
+}
+
 TEST_F(CommandLine, ALongTitleIsNotEchoedWhole) {
   // 10 MB, far longer than a line is read and than an HDF5 object header holds (the snapshots
   // keep it whole all the same).
