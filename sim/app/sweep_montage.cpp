@@ -12,9 +12,7 @@
 #include <vector>
 
 #include "common/stopwatch.hpp"
-#include "render/particle_renderer.hpp"
-#include "render/png_writer.hpp"
-#include "render/video_encoder.hpp"
+#include "render/media.hpp"
 #include "sim/app/frame_view.hpp"
 #include "sim/io/frame_data.hpp"
 #include "sim/scene/scene.hpp"
@@ -96,7 +94,8 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   settings.overlay.colour_bar = false;
   settings.overlay.scale_bar = false;
   settings.trail_frames = 0;  // trails need every tile's history; the montage is for comparing
-  render::ParticleRenderer renderer(tile_width, tile_height);
+  const std::unique_ptr<render::FrameDrawer> renderer =
+      render::open_renderer(tile_width, tile_height);
 
   std::size_t frame_count = 0;
   for (const Tile& t : tiles) frame_count = std::max(frame_count, t.frames.size());
@@ -113,7 +112,7 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
   video.width = result.width;
   video.height = result.height;
   video.fps = reference.fps;
-  render::VideoEncoder encoder(video);
+  const std::unique_ptr<render::FrameEncoder> encoder = render::open_encoder(video);
   // Three stages on their own threads, one frame apart: reading and re-filming frame k + 1's
   // frame data, drawing frame k, encoding frame k - 1. Each stage is serial in itself (the
   // frame-data reader's HDF5 is used by one thread at a time, the renderer's context by this
@@ -150,16 +149,16 @@ MontageResult write_montage(const fs::path& sweep_folder, const nlohmann::json& 
       render::RenderSettings s = settings;
       s.overlay.title = t.title;
       s.overlay.time_label = &t == &clock_tile;  // one time for all: the frames share it
-      blit(renderer.draw(views[i], s), picture, (i % result.columns) * tile_width,
+      blit(renderer->draw(views[i], s), picture, (i % result.columns) * tile_width,
            (i / result.columns) * tile_height);
     }
-    if (k == still) render::write_png(sweep_folder / "sweep.png", picture);
+    if (k == still) render::save_png(sweep_folder / "sweep.png", picture);
     if (encoding.valid()) encoding.get();
     encoding =
-        std::async(std::launch::async, [&encoder, &picture] { encoder.write_frame(picture); });
+        std::async(std::launch::async, [&encoder, &picture] { encoder->write_frame(picture); });
   }
   if (encoding.valid()) encoding.get();
-  encoder.finish();
+  encoder->finish();
   result.frames = static_cast<int>(frame_count);
   result.seconds = clock.seconds();
   return result;
