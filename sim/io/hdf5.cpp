@@ -295,11 +295,10 @@ std::vector<std::pair<std::string, std::variant<double, std::string>>> Reader::a
   return out;
 }
 
-void Reader::read_dataset(std::string_view path, void* values, std::size_t rows,
-                          std::size_t columns, hid_t memory_type) const {
+Handle Reader::open_dataset(std::string_view path, std::size_t rows, std::size_t columns) const {
   if (!has(path)) fail(fmt::format("no dataset {} (expected {})", path, expected_));
   const std::string where(path);
-  const Handle dataset(H5Dopen2(file_.get(), where.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle dataset(H5Dopen2(file_.get(), where.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) fail(fmt::format("{} is not a dataset", path));
   const Handle type(H5Dget_type(dataset.get()), H5Tclose);
   const H5T_class_t type_class = type.valid() ? H5Tget_class(type.get()) : H5T_NO_CLASS;
@@ -313,7 +312,19 @@ void Reader::read_dataset(std::string_view path, void* values, std::size_t rows,
       dims[0] != rows || (rank == 2 && dims[1] != columns))
     fail(fmt::format("{} has shape {}x{} (rank {}), expected {}x{}", path, dims[0], dims[1], rank,
                      rows, columns));
-  if (rows == 0) return;
+  // HDF5 takes a chunk's stored size from the file and allocates a buffer of it to read the
+  // chunk into: a damaged size (1.7 GB in a 56 kB frame file) costs seconds of zeroing memory
+  // before the read fails. What the dataset stores must fit in the file.
+  hsize_t file_bytes = 0;
+  const hsize_t stored = H5Dget_storage_size(dataset.get());
+  if (H5Fget_filesize(file_.get(), &file_bytes) < 0 || stored > file_bytes)
+    fail(fmt::format("{} is damaged: it claims {} bytes in a file of {}", path, stored,
+                     file_bytes));
+  return dataset;
+}
+
+void Reader::read_dataset(const Handle& dataset, std::string_view path, void* values,
+                          hid_t memory_type) const {
   if (H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0)
     fail(fmt::format("{} cannot be read: the file is damaged", path));
 }

@@ -169,7 +169,11 @@ class Reader {
   Handle open_attribute(std::string_view object, std::string_view name) const;
   void read_attribute(std::string_view object, std::string_view name, void* values,
                       std::size_t count, hid_t memory_type) const;
-  void read_dataset(std::string_view path, void* values, std::size_t rows, std::size_t columns,
+  // The dataset at `path`, checked to be numbers of `rows` x `columns` that the file's bytes
+  // can hold, before anything is allocated for it: a damaged count or chunk size would
+  // otherwise ask for gigabytes.
+  Handle open_dataset(std::string_view path, std::size_t rows, std::size_t columns) const;
+  void read_dataset(const Handle& dataset, std::string_view path, void* values,
                     hid_t memory_type) const;
 
   std::filesystem::path path_;
@@ -187,8 +191,9 @@ std::vector<T> Reader::attribute(std::string_view object, std::string_view name,
 
 template <class T>
 std::vector<T> Reader::dataset(std::string_view path, std::size_t rows, std::size_t columns) const {
+  const Handle checked = open_dataset(path, rows, columns);
   std::vector<T> values(rows * columns);
-  read_dataset(path, values.data(), rows, columns, types_of<T>().memory);
+  if (!values.empty()) read_dataset(checked, path, values.data(), types_of<T>().memory);
   return values;
 }
 
