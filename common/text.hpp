@@ -19,4 +19,22 @@ inline std::string elide(std::string_view text, std::size_t max_bytes = 80) {
   return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
+// `text` on one line that a terminal shows as it is: line ends as \n and \r, the other control
+// bytes (a tab, an escape that would recolour or move the cursor, DEL) as \xNN. A message
+// repeats what the user gave (a key, a value, a --set, a parser's quote of the input), and the
+// program prints a refusal as one line.
+inline std::string one_line(std::string_view text) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (u < 0x20 || u == 0x7f) out += {'\\', 'x', hex[u >> 4], hex[u & 15]};
+    else out += c;
+  }
+  return out;
+}
+
 }  // namespace sphlab

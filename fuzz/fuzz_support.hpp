@@ -46,11 +46,17 @@ inline void write_bytes(const std::filesystem::path& file, std::string_view byte
 }
 
 // The program prints a rejection as one line on stderr: the message must say something, fit on
-// that line and name `must_name` (the file) when given.
+// that line (no line end, and no other control byte: a carriage return or an escape sequence
+// from the input would rewrite what the terminal shows) and name `must_name` (the file) when
+// given.
 inline void expect_clear_message(std::string_view message, std::string_view must_name = {}) {
   if (message.empty()) finding("an empty error message");
   if (message.find('\n') != std::string_view::npos)
     finding("a message of several lines: " + std::string(message));
+  for (const char c : message)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      finding("a message with the control byte " + std::to_string(static_cast<unsigned char>(c)) +
+              ": " + std::string(message));
   if (!must_name.empty() && message.find(must_name) == std::string_view::npos)
     finding("a message that does not name " + std::string(must_name) + ": " +
             std::string(message));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/text.hpp"
 #include "sim/analytic/lane_emden.hpp"
 #include "sim/scene/physical_limits.hpp"
 #include "sim/scene/toml_reader.hpp"
@@ -24,7 +25,7 @@ Units read_units(TableReader units) {
                   std::string& name) {
     name = units.text(key, std::move(fallback));
     const auto si = lookup(name);
-    if (!si) units.fail(key, fmt::format("unknown unit \"{}\"", name));
+    if (!si) units.fail(key, fmt::format("unknown unit \"{}\"", elide(name, 100)));
     value = *si;
   };
   pick("length", "m", length_unit, u.length, u.length_name);
@@ -408,7 +409,7 @@ void add_circular_orbits(std::vector<BodySpec>& bodies, TableReader& bodies_tabl
     const std::string key = b.name + ".circular_orbit_around";
     if (centre == bodies.end())
       bodies_table.fail(key, fmt::format("expected the name of a point_mass body, got \"{}\"",
-                                         *b.circular_orbit_around));
+                                         elide(*b.circular_orbit_around, 100)));
     const Vec3 offset = b.position - centre->position;
     const double distance = offset.norm();
     if (distance <= 0) bodies_table.fail(key, "the body sits on its centre");
@@ -619,7 +620,7 @@ CollisionSpec read_collision(TableReader collision, const Scene& s) {
       return b.name == name && b.kind == BodySpec::Kind::gas;
     });
     if (found == s.bodies.end())
-      collision.fail(key, fmt::format("expected the name of a gas body, got \"{}\"", name));
+      collision.fail(key, fmt::format("expected the name of a gas body, got \"{}\"", elide(name, 100)));
     return *found;
   };
   const BodySpec& target = body_named(c.target, "target");
@@ -665,7 +666,7 @@ CameraSpec read_camera(TableReader camera, const Scene& s) {
     camera.fail("orbit_period", "missing; expected a number > 0 for mode = \"orbit\"");
   c.follow = camera.text("follow", "");
   if (c.mode == Mode::follow && !has_body(s.bodies, c.follow))
-    camera.fail("follow", fmt::format("expected the name of a body, got \"{}\"", c.follow));
+    camera.fail("follow", fmt::format("expected the name of a body, got \"{}\"", elide(c.follow, 100)));
   c.follow_smoothing = camera.number("follow_smoothing", 0, Range::non_negative()) * u.time;
   c.zoom_times = camera.numbers("zoom_times", Range::non_negative());
   c.zoom_distances = camera.numbers("zoom_distances", Range::positive());
@@ -717,9 +718,9 @@ void read_render(TableReader render, Scene& s) {
   r.roche_planet = render.text("roche_planet", "");
   r.roche_moon = render.text("roche_moon", "");
   if (!r.roche_planet.empty() && !has_body(s.bodies, r.roche_planet))
-    render.fail("roche_planet", fmt::format("expected the name of a body, got \"{}\"", r.roche_planet));
+    render.fail("roche_planet", fmt::format("expected the name of a body, got \"{}\"", elide(r.roche_planet, 100)));
   if (!r.roche_moon.empty() && !has_body(s.bodies, r.roche_moon))
-    render.fail("roche_moon", fmt::format("expected the name of a body, got \"{}\"", r.roche_moon));
+    render.fail("roche_moon", fmt::format("expected the name of a body, got \"{}\"", elide(r.roche_moon, 100)));
   render.finish();
 }
 
@@ -730,7 +731,7 @@ OutcomeSpec read_outcomes(TableReader outcomes, const Scene& s) {
       std::none_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
         return b.name == o.bound_body && b.kind == BodySpec::Kind::gas;
       }))
-    outcomes.fail("bound_mass", fmt::format("expected the name of a gas body, got \"{}\"", o.bound_body));
+    outcomes.fail("bound_mass", fmt::format("expected the name of a gas body, got \"{}\"", elide(o.bound_body, 100)));
   o.orbited_body = outcomes.text("orbiting_mass", "");
   if (!o.orbited_body.empty() &&
       std::none_of(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) {
@@ -738,7 +739,7 @@ OutcomeSpec read_outcomes(TableReader outcomes, const Scene& s) {
       }))
     outcomes.fail("orbiting_mass",
                   fmt::format("expected the name of the gas body that is the planet, got \"{}\"",
-                              o.orbited_body));
+                              elide(o.orbited_body, 100)));
   o.escaping_mass = outcomes.boolean("escaping_mass", false);
   o.sink_mass = outcomes.boolean("sink_mass", false);
   o.central_density = outcomes.boolean("central_density", false);

@@ -13,8 +13,9 @@ namespace sphlab {
 
 namespace {
 
-// A value, key or --set the user gave, as a message repeats it: cut to a readable length.
-std::string shown(std::string_view text) { return elide(text, 100); }
+// A value, key or --set the user gave, as a message repeats it: cut to a readable length, with
+// its control bytes written as escapes.
+std::string shown(std::string_view text) { return one_line(elide(text, 100)); }
 
 std::string describe_node(const toml::node& node) {
   if (node.is_table()) return "a table";
@@ -22,19 +23,6 @@ std::string describe_node(const toml::node& node) {
   node.visit([&](auto&& v) { value << v; });
   return std::string(node.is_string() ? "the string " : node.is_array() ? "the array " : "") +
          shown(value.str());
-}
-
-// toml++'s description of a syntax error quotes the input it saw, line ends and control bytes
-// included; the program prints a refusal as one line, so they are written as escapes.
-std::string one_line(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
-    else out += c;
-  }
-  return out;
 }
 
 std::string join(const std::set<std::string, std::less<>>& names) {
@@ -263,7 +251,7 @@ toml::table parse_scene_text(const std::filesystem::path& file, std::string_view
   } catch (const toml::parse_error& error) {
     throw SceneError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(),
                                  error.source().begin.line, error.source().begin.column,
-                                 shown(one_line(error.description()))));
+                                 shown(error.description())));
   }
 }
 

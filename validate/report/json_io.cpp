@@ -179,8 +179,9 @@ std::string describe(const json& value) {
 }
 
 [[noreturn]] void refuse(const std::string& where, const std::string& expected, const json* got) {
-  throw std::runtime_error(where + ": expected " + expected + ", got " +
-                           (got ? describe(*got) : std::string("nothing (missing)")));
+  // A string from the file may hold control bytes (a "\u001b" escape is an ESC once parsed).
+  throw std::runtime_error(one_line(where + ": expected " + expected + ", got " +
+                                    (got ? describe(*got) : std::string("nothing (missing)"))));
 }
 
 std::string place(const std::string& where, const char* key) {
@@ -339,7 +340,9 @@ Report report_from_json(const std::string& text) {
   try {
     document = json::parse(text);
   } catch (const json::exception& error) {
-    throw std::runtime_error(std::string("not JSON: ") + error.what());
+    // nlohmann's message quotes the token it was reading, which may be the rest of the file
+    // (an unclosed string) and holds its DEL and high bytes raw.
+    throw std::runtime_error("not JSON: " + one_line(elide(error.what(), 300)));
   }
   if (!document.is_object() || !document.contains("format") ||
       document["format"] != format_name)
