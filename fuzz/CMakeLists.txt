@@ -42,7 +42,7 @@ add_custom_target(fuzz)
 foreach(target IN LISTS fuzz_targets)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   set(target_seeds ${corpus} ${seeds}/${target})
-  list(FILTER target_seeds EXCLUDE REGEX "/corpus/(relax_cache|snapshot|checkpoint)$")
+  list(FILTER target_seeds EXCLUDE REGEX "/corpus/(relax_cache|checkpoint)$")
   file(MAKE_DIRECTORY ${seeds}/${target})
 
   add_executable(sphlab_fuzz_replay_${target} ${target}.cpp replay_main.cpp sanitizer_options.cpp)
