@@ -265,6 +265,26 @@ TEST_F(RefusedFrame, WrongLength) {
   expect_refused(file, "/Particles/Mass has shape");
 }
 
+// A damaged count is compared with the dataset's shape before the reader allocates anything for
+// it: 2^38 particles would be terabytes (it escaped as std::bad_alloc).
+TEST_F(RefusedFrame, CountBeyondMemory) {
+  const fs::path file = written();
+  {
+    // Written anew: HDF5 1.10 cannot find an opened attribute of this header to rewrite it.
+    const hdf5::Handle f(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    const hdf5::Handle header(H5Gopen2(f.get(), "/Header", H5P_DEFAULT), H5Gclose);
+    ASSERT_GE(H5Adelete(header.get(), "Particles"), 0);
+    const hsize_t one[1] = {1};
+    const hdf5::Handle space(H5Screate_simple(1, one, nullptr), H5Sclose);
+    const hdf5::Handle a(H5Acreate2(header.get(), "Particles", H5T_STD_U64LE, space.get(),
+                                    H5P_DEFAULT, H5P_DEFAULT),
+                         H5Aclose);
+    const std::uint64_t count = std::uint64_t{1} << 38;
+    ASSERT_GE(H5Awrite(a.get(), H5T_NATIVE_UINT64, &count), 0);
+  }
+  expect_refused(file, "has shape");
+}
+
 TEST_F(RefusedFrame, NonFiniteValue) {
   const fs::path file = written();
   std::vector<float> density(particles(file), 1.0f);
