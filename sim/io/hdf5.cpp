@@ -320,15 +320,24 @@ Handle Reader::open_dataset(std::string_view path, std::size_t rows, std::size_t
   if (H5Fget_filesize(file_.get(), &file_bytes) < 0 || stored > file_bytes)
     fail(fmt::format("{} is damaged: it claims {} bytes in a file of {}", path, stored,
                      file_bytes));
-  // HDF5's Fletcher32 filter takes the checksum from a chunk's last four bytes without checking
-  // that the chunk has them: a damaged chunk size below that made it read far past the chunk's
-  // buffer (a segfault in H5_checksum_fletcher32). Every chunk must lie inside the file and,
-  // where the dataset is checksummed, hold more than the checksum.
+  // HDF5 1.10 trusts a chunk's size and filter mask: its Fletcher32 filter takes the checksum
+  // from a chunk's last four bytes without checking that the chunk has them (a damaged size of 1
+  // made it read far past the chunk's buffer, a segfault in H5_checksum_fletcher32), and a chunk
+  // that says its filters were skipped is copied as raw elements whatever its size (a heap
+  // overflow in H5VM_memcpyvv). Every chunk must lie inside the file, hold more than the
+  // checksum where the dataset has one, and have been through every filter, as the writer's
+  // are; an unfiltered chunk must hold its elements whole.
   const Handle layout(H5Dget_create_plist(dataset.get()), H5Pclose);
   if (!layout.valid()) fail(fmt::format("{} is damaged: its layout cannot be read", path));
   if (H5Pget_layout(layout.get()) == H5D_CHUNKED) {
     const bool checksummed = H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, nullptr,
                                                   nullptr, nullptr, 0, nullptr, nullptr) >= 0;
+    std::array<hsize_t, 2> chunk_dims{1, 1};
+    const int filters = H5Pget_nfilters(layout.get());
+    if (filters < 0 || H5Pget_chunk(layout.get(), rank, chunk_dims.data()) != rank)
+      fail(fmt::format("{} is damaged: its chunking cannot be read", path));
+    const hsize_t chunk_bytes = chunk_dims[0] * (rank == 2 ? chunk_dims[1] : 1) *
+                                H5Tget_size(type.get());
     hsize_t chunks = 0;
     if (H5Dget_num_chunks(dataset.get(), space.get(), &chunks) < 0)
       fail(fmt::format("{} is damaged: its chunks cannot be listed", path));
@@ -339,7 +348,9 @@ Handle Reader::open_dataset(std::string_view path, std::size_t rows, std::size_t
       hsize_t size = 0;
       if (H5Dget_chunk_info(dataset.get(), space.get(), k, offset.data(), &filter_mask, &address,
                             &size) < 0 ||
-          (checksummed && size <= 4) || address > file_bytes || size > file_bytes - address)
+          (checksummed && size <= 4) || filter_mask != 0 ||
+          (filters == 0 && size != chunk_bytes) || address > file_bytes ||
+          size > file_bytes - address)
         fail(fmt::format("{} is damaged: chunk {} claims {} bytes at {} in a file of {}", path,
                          k, size, address, file_bytes));
     }
