@@ -295,11 +295,10 @@ std::vector<std::pair<std::string, std::variant<double, std::string>>> Reader::a
   return out;
 }
 
-void Reader::read_dataset(std::string_view path, void* values, std::size_t rows,
-                          std::size_t columns, hid_t memory_type) const {
+Handle Reader::open_dataset(std::string_view path, std::size_t rows, std::size_t columns) const {
   if (!has(path)) fail(fmt::format("no dataset {} (expected {})", path, expected_));
   const std::string where(path);
-  const Handle dataset(H5Dopen2(file_.get(), where.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle dataset(H5Dopen2(file_.get(), where.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) fail(fmt::format("{} is not a dataset", path));
   const Handle type(H5Dget_type(dataset.get()), H5Tclose);
   const H5T_class_t type_class = type.valid() ? H5Tget_class(type.get()) : H5T_NO_CLASS;
@@ -313,7 +312,54 @@ void Reader::read_dataset(std::string_view path, void* values, std::size_t rows,
       dims[0] != rows || (rank == 2 && dims[1] != columns))
     fail(fmt::format("{} has shape {}x{} (rank {}), expected {}x{}", path, dims[0], dims[1], rank,
                      rows, columns));
-  if (rows == 0) return;
+  // HDF5 takes a chunk's stored size from the file and allocates a buffer of it to read the
+  // chunk into: a damaged size (1.7 GB in a 56 kB frame file) costs seconds of zeroing memory
+  // before the read fails. What the dataset stores must fit in the file.
+  hsize_t file_bytes = 0;
+  const hsize_t stored = H5Dget_storage_size(dataset.get());
+  if (H5Fget_filesize(file_.get(), &file_bytes) < 0 || stored > file_bytes)
+    fail(fmt::format("{} is damaged: it claims {} bytes in a file of {}", path, stored,
+                     file_bytes));
+  // HDF5 1.10 trusts a chunk's size and filter mask: its Fletcher32 filter takes the checksum
+  // from a chunk's last four bytes without checking that the chunk has them (a damaged size of 1
+  // made it read far past the chunk's buffer, a segfault in H5_checksum_fletcher32), and a chunk
+  // that says its filters were skipped is copied as raw elements whatever its size (a heap
+  // overflow in H5VM_memcpyvv). Every chunk must lie inside the file, hold more than the
+  // checksum where the dataset has one, and have been through every filter, as the writer's
+  // are; an unfiltered chunk must hold its elements whole.
+  const Handle layout(H5Dget_create_plist(dataset.get()), H5Pclose);
+  if (!layout.valid()) fail(fmt::format("{} is damaged: its layout cannot be read", path));
+  if (H5Pget_layout(layout.get()) == H5D_CHUNKED) {
+    const bool checksummed = H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, nullptr,
+                                                  nullptr, nullptr, 0, nullptr, nullptr) >= 0;
+    std::array<hsize_t, 2> chunk_dims{1, 1};
+    const int filters = H5Pget_nfilters(layout.get());
+    if (filters < 0 || H5Pget_chunk(layout.get(), rank, chunk_dims.data()) != rank)
+      fail(fmt::format("{} is damaged: its chunking cannot be read", path));
+    const hsize_t chunk_bytes = chunk_dims[0] * (rank == 2 ? chunk_dims[1] : 1) *
+                                H5Tget_size(type.get());
+    hsize_t chunks = 0;
+    if (H5Dget_num_chunks(dataset.get(), space.get(), &chunks) < 0)
+      fail(fmt::format("{} is damaged: its chunks cannot be listed", path));
+    for (hsize_t k = 0; k < chunks; ++k) {
+      std::array<hsize_t, 2> offset{0, 0};
+      unsigned filter_mask = 0;
+      haddr_t address = 0;
+      hsize_t size = 0;
+      if (H5Dget_chunk_info(dataset.get(), space.get(), k, offset.data(), &filter_mask, &address,
+                            &size) < 0 ||
+          (checksummed && size <= 4) || filter_mask != 0 ||
+          (filters == 0 && size != chunk_bytes) || address > file_bytes ||
+          size > file_bytes - address)
+        fail(fmt::format("{} is damaged: chunk {} claims {} bytes at {} in a file of {}", path,
+                         k, size, address, file_bytes));
+    }
+  }
+  return dataset;
+}
+
+void Reader::read_dataset(const Handle& dataset, std::string_view path, void* values,
+                          hid_t memory_type) const {
   if (H5Dread(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0)
     fail(fmt::format("{} cannot be read: the file is damaged", path));
 }
