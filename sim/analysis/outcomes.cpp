@@ -78,18 +78,22 @@ BoundSet bound_set(const State& state, std::uint16_t body) {
 
 }  // namespace
 
+BoundMass summary_of(const BoundSet& set) {
+  return {.mass = set.mass,
+          .particles = set.members.size(),
+          .iterations = set.iterations,
+          .centre = set.centre,
+          .centre_velocity = set.centre_velocity};
+}
+
 BoundMass bound_mass(const State& state, std::uint16_t body) {
-  const BoundSet set = bound_set(state, body);
-  return {.mass = set.mass, .particles = set.members.size(), .iterations = set.iterations,
-          .centre = set.centre, .centre_velocity = set.centre_velocity};
+  return summary_of(bound_set(state, body));
 }
 
 Planet planet_of(const State& state, std::uint16_t body) {
   const BoundSet set = bound_set(state, body);
   Planet planet;
-  planet.bound = {.mass = set.mass, .particles = set.members.size(),
-                  .iterations = set.iterations, .centre = set.centre,
-                  .centre_velocity = set.centre_velocity};
+  planet.bound = summary_of(set);
   std::vector<std::pair<double, double>> distance_and_mass;
   distance_and_mass.reserve(set.members.size());
   for (std::size_t i : set.members)
@@ -110,7 +114,10 @@ bool merged_into(const BoundMass& remnant, const Planet& planet) {
 }
 
 OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body) {
-  const Planet p = planet_of(state, planet_body);
+  return orbiting_mass(state, planet_of(state, planet_body));
+}
+
+OrbitingMass orbiting_mass(const State& state, const Planet& p) {
   const BoundMass& planet = p.bound;
   OrbitingMass result;
   if (planet.particles == 0) return result;

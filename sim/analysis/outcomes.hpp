@@ -29,9 +29,9 @@ struct State {
 };
 
 struct BoundMass {
-  double mass = 0;       // kg of the self-bound set
+  double mass = 0;  // kg of the self-bound set
   std::size_t particles = 0;
-  int iterations = 0;    // passes until no particle left the set
+  int iterations = 0;                   // passes until no particle left the set
   Vec3 centre = Vec3::Zero();           // centre of mass of the bound set
   Vec3 centre_velocity = Vec3::Zero();  // of the bound set
 };
@@ -62,9 +62,10 @@ bool merged_into(const BoundMass& remnant, const Planet& planet);
 
 // The gas in orbit about a planet beyond its fluid Roche limit: what can gather into a moon
 // (the giant impact's orbiting clump and the outer disc, Canup 2004) rather than fall back or
-// be torn apart. The planet is planet_of(`planet_body`) above, R_p its radius; the Roche limit is the fluid one of a satellite as dense as the
-// planet, 2.44 R_p (sim/analytic/roche.hpp). Counted is every gas particle, of any body, farther
-// than the limit from the planet's centre whose two-body energy with the planet is negative,
+// be torn apart. The planet is planet_of(`planet_body`) above, R_p its radius; the Roche limit is
+// the fluid one of a satellite as dense as the planet, 2.44 R_p (sim/analytic/roche.hpp). Counted
+// is every gas particle, of any body, farther than the limit from the planet's centre whose
+// two-body energy with the planet is negative,
 //   (1/2) |v - v_p|^2 - G M_p / sqrt(r^2 + eps^2) < 0.
 // A merged impactor lies inside R_p and counts nothing; ejecta that escape count nothing.
 struct OrbitingMass {
@@ -75,6 +76,8 @@ struct OrbitingMass {
   double roche_limit = 0;    // m
 };
 OrbitingMass orbiting_mass(const State& state, std::uint16_t planet_body);
+// The same about a planet already measured (planet_of), so that it is not unbound twice.
+OrbitingMass orbiting_mass(const State& state, const Planet& planet);
 
 // Gas whose energy in the centre-of-mass frame of everything (gas and point masses) is positive,
 // (1/2) m |v - v_cm|^2 + m phi(r) > 0, with phi from all the gas and point masses: the mass that

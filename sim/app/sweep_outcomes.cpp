@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,8 @@ std::vector<fs::path> snapshots_of(const fs::path& run_folder) {
   std::vector<fs::path> files;
   std::error_code ignored;
   for (const auto& entry : fs::directory_iterator(run_folder / "snapshots", ignored))
-    if (entry.path().extension() == ".hdf5" && entry.path().stem().string().starts_with("snapshot_"))
+    if (entry.path().extension() == ".hdf5" &&
+        entry.path().stem().string().starts_with("snapshot_"))
       files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -80,6 +82,15 @@ nlohmann::json measure_member(const fs::path& run_folder) {
   nlohmann::json& outcomes = result["outcomes"];
   outcomes = nlohmann::json::object();
   const OutcomeSpec& want = scene.outcomes;
+  // Each body's self-bound set is an O(N^2) unbinding: measured once, for the merger check and
+  // the orbiting mass alike.
+  std::map<std::uint16_t, analysis::Planet> planets;
+  const auto planet = [&](std::uint16_t body) -> const analysis::Planet& {
+    auto found = planets.find(body);
+    if (found == planets.end())
+      found = planets.emplace(body, analysis::planet_of(state, body)).first;
+    return found->second;
+  };
   if (!want.bound_body.empty()) {
     const auto body = std::find_if(scene.bodies.begin(), scene.bodies.end(),
                                    [&](const BodySpec& b) { return b.name == want.bound_body; });
@@ -96,8 +107,7 @@ nlohmann::json measure_member(const fs::path& run_folder) {
           std::find(state.body.begin(), state.body.end(), other_index) == state.body.end())
         continue;
       other_bodies = true;
-      if (merged == 0 && analysis::merged_into(bound, analysis::planet_of(state, other_index)))
-        merged = bound.mass;
+      if (merged == 0 && analysis::merged_into(bound, planet(other_index))) merged = bound.mass;
     }
     outcomes["bound_fraction"] = (bound.mass - merged) / body->mass;
     outcomes["bound_mass"] = bound.mass - merged;
@@ -107,7 +117,7 @@ nlohmann::json measure_member(const fs::path& run_folder) {
     const auto body = std::find_if(scene.bodies.begin(), scene.bodies.end(),
                                    [&](const BodySpec& b) { return b.name == want.orbited_body; });
     const auto index = static_cast<std::uint16_t>(body - scene.bodies.begin());
-    const analysis::OrbitingMass orbiting = analysis::orbiting_mass(state, index);
+    const analysis::OrbitingMass orbiting = analysis::orbiting_mass(state, planet(index));
     outcomes["orbiting_mass"] = orbiting.mass;
     outcomes["roche_limit"] = orbiting.roche_limit;
   }
@@ -141,7 +151,8 @@ nlohmann::json measure_member(const fs::path& run_folder) {
   for (std::size_t p = 0; p < first.points.size(); ++p) {
     if (first.points.fixed[p]) continue;
     start.mass += first.points.mass[p];
-    start.mass_moment += first.points.mass[p] * (first.points.position[p] - first.shift).squaredNorm();
+    start.mass_moment +=
+        first.points.mass[p] * (first.points.position[p] - first.shift).squaredNorm();
   }
   const ConservationErrors errors = conservation_errors(start, end);
   result["errors"] = {{"energy", errors.energy},
