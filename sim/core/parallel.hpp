@@ -11,6 +11,10 @@ namespace sphlab {
 // microseconds of wake-up and barrier, and on a busy machine a time slice, which small loops
 // (a two-body test, a few hundred particles) cannot repay.
 inline constexpr std::ptrdiff_t parallel_threshold = 4096;
+// The same for loops that do a few operations per item (a copy, a min/max, a kick or a drift):
+// with waiting threads asleep (sim/app/wait_policy), waking one on this virtual machine takes
+// about as long as a thread takes to run some 10^5 such items itself.
+inline constexpr std::ptrdiff_t light_parallel_threshold = 1 << 17;
 // The same for loops whose items are heavy (a neighbour list, a tree walk).
 inline constexpr std::ptrdiff_t heavy_parallel_threshold = 256;
 

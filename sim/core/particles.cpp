@@ -13,15 +13,6 @@ void for_each_field(Fn&& fn) {
   std::apply([&](auto... member) { (fn(member), ...); }, particle_fields);
 }
 
-template <class T>
-void permute_field(std::vector<T>& field, std::span<const std::uint32_t> order) {
-  std::vector<T> reordered(field.size());
-  const auto n = static_cast<std::ptrdiff_t>(order.size());
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
-  for (std::ptrdiff_t k = 0; k < n; ++k) reordered[k] = field[order[k]];
-  field.swap(reordered);
-}
-
 }  // namespace
 
 void Particles::resize(std::size_t n) {
@@ -37,8 +28,22 @@ void Particles::resize(std::size_t n) {
 }
 
 void Particles::permute(std::span<const std::uint32_t> order) {
+  PermuteScratch scratch;
+  permute(order, scratch);
+}
+
+void Particles::permute(std::span<const std::uint32_t> order, PermuteScratch& scratch) {
   assert(order.size() == size());
-  for_each_field([&](auto member) { permute_field(this->*member, order); });
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+  for_each_field([&](auto member) {
+    auto& field = this->*member;
+    using Field = std::remove_reference_t<decltype(field)>;
+    auto& reordered = std::get<Field>(scratch.arrays);
+    reordered.resize(field.size());
+#pragma omp parallel for schedule(static) if (n > light_parallel_threshold)
+    for (std::ptrdiff_t k = 0; k < n; ++k) reordered[k] = field[order[k]];
+    field.swap(reordered);
+  });
 }
 
 void Particles::append(const Particles& other) {

@@ -62,6 +62,12 @@ struct Particles {
   void resize(std::size_t n);
   // Reorders every field so that new index k holds what was at order[k].
   void permute(std::span<const std::uint32_t> order);
+  // The same through `scratch`'s arrays, which a caller that permutes every step keeps: each
+  // field is written into the scratch array of its type and the two swapped, so after the first
+  // call nothing is allocated (a fresh array per field per step cost more in page faults, on
+  // one core, than the copying itself).
+  struct PermuteScratch;
+  void permute(std::span<const std::uint32_t> order, PermuteScratch& scratch);
   // Appends `other` (its ids are renumbered to follow ours).
   void append(const Particles& other);
   // Removes the particles whose flag is set, keeping the order of the rest.
@@ -80,6 +86,12 @@ inline constexpr auto particle_fields = std::make_tuple(
     &Particles::time_step,
     &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
     &Particles::body);
+
+struct Particles::PermuteScratch {
+  std::tuple<std::vector<Vec3>, std::vector<double>, std::vector<std::uint32_t>,
+             std::vector<std::int64_t>, std::vector<std::uint8_t>, std::vector<std::uint16_t>>
+      arrays;
+};
 
 // A gravitating point: a planet, or a sink. It feels and exerts gravity, no pressure, and may
 // absorb gas that reaches its accretion radius (sinks/accretion.hpp): a planet everything that

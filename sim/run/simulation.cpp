@@ -125,7 +125,7 @@ void Simulation::update_tree(bool everyone_active) {
                             !std::holds_alternative<gravity::DirectSettings>(config_.gravity.method);
   if (!hydro_on() && !(tree_gravity && gas_.size() > 0)) return;
   if (everyone_active || tree_.size() != gas_.size()) {
-    gas_.permute(tree_.build(gas_.position, config_.leaf_size));
+    gas_.permute(tree_.build(gas_.position, config_.leaf_size), permute_scratch_);
   } else {
     tree_.refit(gas_.position);
   }

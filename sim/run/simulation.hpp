@@ -160,6 +160,7 @@ class Simulation {
   Particles gas_;
   std::vector<PointMass> points_;
   tree::Octree tree_;
+  Particles::PermuteScratch permute_scratch_;  // gas_.permute's arrays, reused at each rebuild
   tree::NeighbourLists neighbours_;
   gravity::Workspace gravity_workspace_;
   ActiveSet active_;

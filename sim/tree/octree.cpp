@@ -22,7 +22,7 @@ struct Bounds {
 Bounds bounding_box(std::span<const Vec3> positions) {
   Bounds total;
   const auto n = static_cast<std::ptrdiff_t>(positions.size());
-#pragma omp parallel if (n > parallel_threshold)
+#pragma omp parallel if (n > light_parallel_threshold)
   {
     Bounds mine;
 #pragma omp for schedule(static) nowait
@@ -104,7 +104,7 @@ std::span<const std::uint32_t> Octree::build(std::span<const Vec3> positions, in
   const double cells = static_cast<double>(1u << morton_bits_per_axis);
   const double scale = (cells - 1.0) / extent;
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+#pragma omp parallel for schedule(static) if (count > light_parallel_threshold)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const Vec3 grid = (positions[i] - bounds.min) * scale;
     keys_[i] = morton_key(static_cast<std::uint32_t>(grid.x()), static_cast<std::uint32_t>(grid.y()),
@@ -131,7 +131,7 @@ std::span<const std::uint32_t> Octree::build(std::span<const Vec3> positions, in
   // Boxes from the points in their new order, read through the permutation.
   auto& sorted = scratch_positions_;
   sorted.resize(n);
-#pragma omp parallel for schedule(static) if (count > parallel_threshold)
+#pragma omp parallel for schedule(static) if (count > light_parallel_threshold)
   for (std::ptrdiff_t k = 0; k < count; ++k) sorted[k] = positions[order[k]];
   compute_boxes(sorted);
   return order;
@@ -174,7 +174,8 @@ void Octree::refit(std::span<const Vec3> sorted_positions) { compute_boxes(sorte
 
 void Octree::compute_boxes(std::span<const Vec3> sorted_positions) {
   const auto leaf_count = static_cast<std::ptrdiff_t>(leaves_.size());
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(sorted_positions.size()) > parallel_threshold)
+  const auto n = static_cast<std::ptrdiff_t>(sorted_positions.size());
+#pragma omp parallel for schedule(static) if (n > light_parallel_threshold)
   for (std::ptrdiff_t l = 0; l < leaf_count; ++l) {
     Node& leaf = nodes_[leaves_[l]];
     Vec3 lo = sorted_positions[leaf.begin];

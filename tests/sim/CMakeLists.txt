@@ -22,6 +22,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_initial_conditions.cpp
     test_regions.cpp
     test_scene.cpp
+    test_particles.cpp
   LIBS sphlab_sim GSL::gsl)
 target_compile_definitions(test_sim_unit PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
