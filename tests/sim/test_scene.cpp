@@ -608,5 +608,20 @@ TEST_F(BadScene, BlastsAndConvergingFieldsMustBeWellFormed) {
                  {"bodies.gas.velocity_field", R"("uniform", "converging")"});
 }
 
+// A refusal repeats what the user gave; a line end or a terminal escape in it must not break the
+// one line it promises or recolour the terminal (the scene-reader fuzzer's finding).
+TEST(Scene, ARefusalEchoingControlBytesIsOneLineWithThemEscaped) {
+  try {
+    load_scene_text("periodic.toml", periodic_scene, {"units.length=\"km\\n\\u001b[31mkm\""});
+    FAIL() << "a unit named km<newline><ESC>[31mkm was accepted";
+  } catch (const SceneError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("units.length"), std::string::npos) << message;
+    EXPECT_NE(message.find("km\\n\\x1b[31mkm"), std::string::npos) << message;
+    for (const char c : message)
+      ASSERT_TRUE(static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) << message;
+  }
+}
+
 }  // namespace
 }  // namespace sphlab
