@@ -11,7 +11,7 @@ namespace sphlab {
 // microseconds of wake-up and barrier, and on a busy machine a time slice, which small loops
 // (a two-body test, a few hundred particles) cannot repay.
 inline constexpr std::ptrdiff_t parallel_threshold = 4096;
-// The same for loops that do a few operations per item (a copy, a min/max, a kick or a drift):
+// The same for loops that do a few operations per item (a copy, a min/max):
 // with waiting threads asleep (sim/app/wait_policy), waking one on this virtual machine takes
 // about as long as a thread takes to run some 10^5 such items itself.
 inline constexpr std::ptrdiff_t light_parallel_threshold = 1 << 17;

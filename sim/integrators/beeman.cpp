@@ -10,7 +10,7 @@ void beeman_predict(Particles& gas, std::vector<PointMass>& points, double dt,
   const double fix = dt_previous > 0 ? (dt_previous * dt_previous - dt * dt) / (6.0 * dt_previous) : 0.0;
   const double dt2_6 = dt * dt / 6.0;
   const auto n = static_cast<std::ptrdiff_t>(gas.size());
-#pragma omp parallel for schedule(static) if (n > light_parallel_threshold)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 a = gas.acceleration[i];
     const Vec3 a_old = gas.previous_acceleration[i];
@@ -42,7 +42,7 @@ void beeman_predict(Particles& gas, std::vector<PointMass>& points, double dt,
 void beeman_correct(Particles& gas, std::vector<PointMass>& points, double dt) {
   const double dt_3 = dt / 3.0;
   const auto n = static_cast<std::ptrdiff_t>(gas.size());
-#pragma omp parallel for schedule(static) if (n > light_parallel_threshold)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     gas.velocity[i] += dt_3 * (gas.acceleration[i] + gas.velocity_correction[i]);
     gas.internal_energy[i] += dt_3 * (gas.internal_energy_rate[i] + gas.energy_correction[i]);

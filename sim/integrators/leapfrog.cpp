@@ -9,7 +9,7 @@ namespace sphlab::integrators {
 void drift(Particles& gas, Tick from, Tick to, double tick_seconds) {
   const double dt = static_cast<double>(to - from) * tick_seconds;
   const auto n = static_cast<std::ptrdiff_t>(gas.size());
-#pragma omp parallel for schedule(static) if (n > light_parallel_threshold)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 a = gas.acceleration[i];
     // v(b) + a S/2, from the velocity predicted to `from`.
@@ -25,7 +25,7 @@ void drift(Particles& gas, Tick from, Tick to, double tick_seconds) {
 void close_kicks(Particles& gas, const ActiveSet& active, Tick now, double tick_seconds) {
   const auto indices = active.indices();
   const auto count = static_cast<std::ptrdiff_t>(indices.size());
-#pragma omp parallel for schedule(static) if (count > light_parallel_threshold)
+#pragma omp parallel for schedule(static) if (count > parallel_threshold)
   for (std::ptrdiff_t k = 0; k < count; ++k) {
     const std::uint32_t i = indices[k];
     const double half_step = 0.5 * static_cast<double>(now - gas.step_begin[i]) * tick_seconds;
