@@ -8,8 +8,10 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <system_error>
 #include <thread>
 
@@ -84,10 +86,38 @@ namespace {
 // moment rather than refusing. Longer than that, the folder is someone's.
 constexpr auto lock_grace = std::chrono::milliseconds(1500);
 
+// Whether the lock file names a process on this host that is alive and not a zombie: that run
+// is in progress, and the folder is refused at once however soon it would end. A holder that is
+// gone or dying, one on another host (a shared file system) or a file not yet written gets the
+// grace.
+bool holder_is_running(const std::string& holder) {
+  unsigned long pid = 0;
+  char host[256] = {};
+  if (std::sscanf(holder.c_str(), "pid %lu on %255[^,],", &pid, host) != 2 || pid == 0)
+    return false;
+  char own_host[256] = {};
+  if (::gethostname(own_host, sizeof own_host - 1) != 0 || std::strcmp(host, own_host) != 0)
+    return false;
+  std::ifstream stat_file("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(stat_file, stat)) return false;
+  // "pid (command) state ...": the command may hold spaces and parentheses, the state follows
+  // the last ')'.
+  const std::size_t close = stat.rfind(')');
+  if (close == std::string::npos || close + 2 >= stat.size()) return false;
+  const char state = stat[close + 2];
+  return state != 'Z' && state != 'X' && state != 'x';
+}
+
 bool lock_soon(int fd) {
   const auto give_up = std::chrono::steady_clock::now() + lock_grace;
   while (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    if (errno != EWOULDBLOCK || std::chrono::steady_clock::now() > give_up) return false;
+    const int why = errno;
+    if (why != EWOULDBLOCK || std::chrono::steady_clock::now() > give_up ||
+        holder_is_running(read_holder(fd))) {
+      errno = why;  // the caller tells a held folder from a failure by it
+      return false;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return true;

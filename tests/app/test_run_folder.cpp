@@ -35,6 +35,29 @@ class RunFolderTest : public ::testing::Test {
     return "";
   }
 
+  // Forks a process that claims `folder` and then does `then()`: it holds the folder until it
+  // is killed (`release` false: the claim is never given back) or until `then` returns and it
+  // exits 0. Returns its pid once it holds the folder, -1 if it could not start.
+  template <class Then>
+  static pid_t child_holding(const fs::path& folder, bool release, Then then) {
+    int ready[2];
+    if (::pipe(ready) != 0) return -1;
+    const pid_t child = ::fork();
+    if (child == 0) {
+      auto* held = new RunFolder(folder);
+      const char byte = 1;
+      if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
+      then();
+      if (release) delete held;
+      ::_exit(0);
+    }
+    char byte = 0;
+    const bool holds = child > 0 && ::read(ready[0], &byte, 1) == 1;
+    ::close(ready[0]);
+    ::close(ready[1]);
+    return holds ? child : -1;
+  }
+
   const testing::ScratchFolder folder_{"sphlab-test-folder"};
   const fs::path& scratch_ = folder_.path();
 };
@@ -100,28 +123,31 @@ TEST_F(RunFolderTest, SecondClaimIsRefusedNamingTheHolder) {
 
 TEST_F(RunFolderTest, AHolderThatWasKilledBlocksNobody) {
   const fs::path folder = scratch_ / "killed";
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    new RunFolder(folder);  // never destroyed: the process dies holding it
-    const char byte = 1;
-    if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
-    ::pause();
-    ::_exit(0);
-  }
-  char byte = 0;
-  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  const pid_t child = child_holding(folder, false, [] { ::pause(); });
+  ASSERT_GT(child, 0);
   EXPECT_NE(refusal(folder).find("pid " + std::to_string(child)), std::string::npos);
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);
-  ::close(ready[0]);
-  ::close(ready[1]);
   ASSERT_TRUE(fs::exists(folder / RunFolder::lock_name)) << "the killed run could not clean up";
   const RunFolder next(folder);
   EXPECT_NE(read(folder / RunFolder::lock_name).find("pid " + std::to_string(::getpid())),
             std::string::npos);
+}
+
+// The grace a claim waits for a killed holder's lock to drop is not for a live run that is about
+// to end: two runs started together into one folder must not both succeed, one after the other.
+TEST_F(RunFolderTest, ALiveHolderIsRefusedAtOnceEvenIfItEndsWithinTheGrace) {
+  const fs::path folder = scratch_ / "ending";
+  // It ends well inside the 1.5 s a claim would wait for a holder that is being killed.
+  const pid_t child = child_holding(folder, true, [] { ::usleep(1000 * 1000); });
+  ASSERT_GT(child, 0);
+  const std::string message = refusal(folder);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_NE(message.find("in use by another sphlab run (pid " + std::to_string(child)),
+            std::string::npos)
+      << "claimed after the holder ended instead of refusing: '" << message << "'";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 }
 
 TEST_F(RunFolderTest, WhatCannotBeAFolderIsRefusedClearly) {
