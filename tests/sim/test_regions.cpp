@@ -366,8 +366,9 @@ TEST(Region, BlastAndConvergingKeysAreInTheSceneSchema) {
                         const std::vector<std::pair<std::string, Type>>& expected) {
     const std::vector<SchemaKey> schema = scene_schema(scene, {});
     for (const auto& [path, type] : expected) {
+      // Captured by name: clang 14 (the ThreadSanitizer build) cannot capture a binding.
       const auto key = std::find_if(schema.begin(), schema.end(),
-                                    [&](const SchemaKey& k) { return k.path == path; });
+                                    [&name = path](const SchemaKey& k) { return k.path == name; });
       ASSERT_NE(key, schema.end()) << path;
       EXPECT_EQ(key->type, type) << path;
     }
