@@ -25,9 +25,15 @@ namespace fs = std::filesystem;
 
 // What a run writes into its lock file: enough for whoever finds the folder held to tell which
 // run it is and whether it is still going.
-std::string holder_text() {
+// This machine's name as the lock file gives it.
+std::string this_host() {
   char host[256] = {};
-  if (::gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "an unknown host");
+  if (::gethostname(host, sizeof host - 1) != 0) return "an unknown host";
+  return host;
+}
+
+std::string holder_text() {
+  const std::string host = this_host();
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
   ::gmtime_r(&now, &utc);
@@ -95,9 +101,7 @@ bool holder_is_running(const std::string& holder) {
   char host[256] = {};
   if (std::sscanf(holder.c_str(), "pid %lu on %255[^,],", &pid, host) != 2 || pid == 0)
     return false;
-  char own_host[256] = {};
-  if (::gethostname(own_host, sizeof own_host - 1) != 0 || std::strcmp(host, own_host) != 0)
-    return false;
+  if (host != this_host()) return false;
   std::ifstream stat_file("/proc/" + std::to_string(pid) + "/stat");
   std::string stat;
   if (!std::getline(stat_file, stat)) return false;
