@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "sim/core/vec.hpp"
@@ -45,6 +46,9 @@ struct Particles {
   std::vector<double> potential;            // gravitational potential per unit mass, J/kg
   std::vector<std::uint32_t> neighbour_count;  // j != i with r_ij <= h_i (eq. 49's N_i)
   std::vector<double> omega;  // the grad-h formulation's Omega_i (hydro/grad_h.hpp); else unused
+  // (grad v)_i, linearly exact (hydro/velocity_gradient.hpp), for the viscosity's velocity
+  // reconstruction. Optional (is_optional_field): empty unless the reconstruction is on.
+  std::vector<Mat3> velocity_gradient;
 
   // Time stepping (thesis §7.2). `time_step` is the step the particle's own limiters allow
   // (eq. 56, 58, 59, and the neighbour limiter with block steps). With block steps
@@ -78,17 +82,28 @@ struct Particles {
 // checkpoints go through this list, so a field added to Particles and here is handled by all.
 inline constexpr auto particle_fields = std::make_tuple(
     &Particles::position, &Particles::velocity, &Particles::internal_energy, &Particles::mass,
-    &Particles::smoothing_length, &Particles::viscosity_alpha, &Particles::acceleration, &Particles::previous_acceleration,
-    &Particles::internal_energy_rate, &Particles::previous_internal_energy_rate,
-    &Particles::velocity_correction, &Particles::energy_correction, &Particles::density,
-    &Particles::pressure, &Particles::sound_speed, &Particles::velocity_divergence,
-    &Particles::previous_velocity_divergence, &Particles::max_mu, &Particles::potential, &Particles::neighbour_count, &Particles::omega,
-    &Particles::time_step,
-    &Particles::step_begin, &Particles::step_end, &Particles::time_bin, &Particles::id,
-    &Particles::body);
+    &Particles::smoothing_length, &Particles::viscosity_alpha, &Particles::acceleration,
+    &Particles::previous_acceleration, &Particles::internal_energy_rate,
+    &Particles::previous_internal_energy_rate, &Particles::velocity_correction,
+    &Particles::energy_correction, &Particles::density, &Particles::pressure,
+    &Particles::sound_speed, &Particles::velocity_divergence,
+    &Particles::previous_velocity_divergence, &Particles::max_mu, &Particles::potential,
+    &Particles::neighbour_count, &Particles::omega, &Particles::velocity_gradient,
+    &Particles::time_step, &Particles::step_begin, &Particles::step_end, &Particles::time_bin,
+    &Particles::id, &Particles::body);
+
+// A field that only some runs use and only they allocate: it is empty (absent) or holds one
+// element per particle, and resizing, permuting, appending and removing keep it so.
+template <class Member>
+constexpr bool is_optional_field(Member member) {
+  if constexpr (std::is_same_v<Member, decltype(&Particles::velocity_gradient)>)
+    return member == &Particles::velocity_gradient;
+  else
+    return false;
+}
 
 struct Particles::PermuteScratch {
-  std::tuple<std::vector<Vec3>, std::vector<double>, std::vector<std::uint32_t>,
+  std::tuple<std::vector<Vec3>, std::vector<Mat3>, std::vector<double>, std::vector<std::uint32_t>,
              std::vector<std::int64_t>, std::vector<std::uint8_t>, std::vector<std::uint16_t>>
       arrays;
 };

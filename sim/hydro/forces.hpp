@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include "sim/core/active_set.hpp"
@@ -25,6 +26,9 @@ struct Viscosity {
   // Particles::viscosity_alpha and a pair takes alpha_ij = (alpha_i + alpha_j) / 2.
   bool per_particle_alpha = false;
   double conductivity = 0;  // Price (2008)'s alpha_u; 0: no artificial conductivity
+  // mu_ij from the velocities reconstructed to the pair's midpoint (reconstructed_approach):
+  // Particles::velocity_gradient must hold each particle's (grad v).
+  bool reconstruct_velocity = false;
 };
 
 // What one particle of a pair needs to know about itself.
@@ -38,6 +42,7 @@ struct PairSide {
   double alpha;            // the viscosity's alpha_i (Viscosity::alpha without a switch)
   double internal_energy;  // specific, for the conductivity
   double omega = 1;        // Omega_i, Formulation::grad_h only (hydro/grad_h.hpp)
+  const Mat3* velocity_gradient = nullptr;  // Viscosity::reconstruct_velocity only
 };
 
 // What particle i receives from neighbour j, per unit mass of j.
@@ -58,8 +63,28 @@ inline double switched_fraction(double alpha_ij, const Viscosity& visc) {
   return visc.alpha > 0 ? alpha_ij / visc.alpha : 0.0;
 }
 
+// The viscosity's v_ij . x_ij with each velocity reconstructed linearly to the pair's midpoint,
+// slope-limited (Frontiere, Raskin & Owen 2017, J. Comput. Phys. 332, 160; Rosswog 2020,
+// MNRAS 498, 4230):
+//   v_i -> v_i - Phi_ij (grad v)_i x_ij / 2,   v_j -> v_j + Phi_ij (grad v)_j x_ij / 2,
+//   s_i = x_ij . (grad v)_i x_ij,   Phi_ij = max(0, min(1, 4 A / (1 + A)^2)),  A = s_i / s_j,
+// van Leer (1974)'s limiter, 4 s_i s_j / (s_i + s_j)^2 where s_i s_j > 0 (it never exceeds 1)
+// and 0 otherwise. A linear velocity field (a uniform infall, a shear, a rotation) then has
+// v_ij . x_ij = 0 between every pair and meets no viscosity, while across a shock the two
+// slopes differ and the limiter hands the jump back. s_i, s_j and Phi_ij are even in x_ij and
+// symmetric in i and j, so mu_ij stays symmetric and the pair terms antisymmetric: momentum
+// and energy are conserved as before (the heating keeps the true v_ij . grad W).
+inline double reconstructed_approach(double v_dot_r, const Vec3& r_ij, const Mat3& gradient_i,
+                                     const Mat3& gradient_j) {
+  const double s_i = r_ij.dot(gradient_i * r_ij), s_j = r_ij.dot(gradient_j * r_ij);
+  const double product = s_i * s_j;
+  const double limiter = product > 0 ? 4 * product / ((s_i + s_j) * (s_i + s_j)) : 0.0;
+  return v_dot_r - 0.5 * limiter * (s_i + s_j);
+}
+
 // One pair, with the symmetric kernel gradient grad_i W(r_ij, h_ij), h_ij = max(h_i, h_j):
 //   mu_ij   = h_ij v_ij.r_ij / (r_ij^2 + eta^2 h_ij^2)  if v_ij.r_ij < 0, else 0        (31)
+//             (v_ij.r_ij reconstructed_approach()'s with Viscosity::reconstruct_velocity)
 //   Pi_ij   = (-alpha mu_ij (c_i + c_j)/2 + beta mu_ij^2) / ((rho_i + rho_j)/2)         (30)
 //   dv_i/dt = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W                   (32)
 //   du_i/dt =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W                        (33, 34)
@@ -98,7 +123,11 @@ inline PairTerms pair_terms(const PairSide& i, const PairSide& j, const Viscosit
   const Vec3 grad_w = r_ij * (form == Formulation::grad_h ? 0.5 * (f_i + f_j) : f_i);
   const Vec3 v_ij = i.velocity - j.velocity;
   const double v_dot_r = v_ij.dot(r_ij);
-  const double mu = v_dot_r < 0 ? h_ij * v_dot_r / (r2 + visc.eta2 * h_ij * h_ij) : 0.0;
+  const double approach =
+      visc.reconstruct_velocity
+          ? reconstructed_approach(v_dot_r, r_ij, *i.velocity_gradient, *j.velocity_gradient)
+          : v_dot_r;
+  const double mu = approach < 0 ? h_ij * approach / (r2 + visc.eta2 * h_ij * h_ij) : 0.0;
   const double alpha_ij = 0.5 * (i.alpha + j.alpha);
   const double beta_ij = visc.beta * switched_fraction(alpha_ij, visc);
   const double pi_ij = (-alpha_ij * mu * 0.5 * (i.sound_speed + j.sound_speed) +
@@ -135,7 +164,8 @@ inline PairSide side_of(const Particles& p, std::size_t i, const Viscosity& visc
           p.sound_speed[i],
           visc.per_particle_alpha ? p.viscosity_alpha[i] : visc.alpha,
           p.internal_energy[i],
-          p.omega.empty() ? 1.0 : p.omega[i]};
+          p.omega.empty() ? 1.0 : p.omega[i],
+          visc.reconstruct_velocity ? &p.velocity_gradient[i] : nullptr};
 }
 
 // Pressure and viscous accelerations, the heating rate, the velocity divergence and max |mu_ij|
@@ -184,9 +214,36 @@ struct PairLanes {
 struct PairTermLanes {
   simd::Double8 ax, ay, az, energy_rate, divergence, mu;
 };
+
+// A particle's (grad v) in lanes, element (a, b) at [3 a + b], for reconstructed_approach.
+using GradientLanes = std::array<simd::Double8, 9>;
+
+// x . G x in the order of Eigen's r.dot(G * r): (G r)_a first, then the dot product.
+inline simd::Double8 quadratic_form(const GradientLanes& g, const simd::Double8& rx,
+                                    const simd::Double8& ry, const simd::Double8& rz) {
+  const auto row = [&](int a) { return g[3 * a] * rx + g[3 * a + 1] * ry + g[3 * a + 2] * rz; };
+  return rx * row(0) + ry * row(1) + rz * row(2);
+}
+
+// reconstructed_approach() lane by lane.
+inline simd::Double8 reconstructed_approach_lanes(const simd::Double8& v_dot_r,
+                                                  const simd::Double8& rx, const simd::Double8& ry,
+                                                  const simd::Double8& rz,
+                                                  const GradientLanes& gradient_i,
+                                                  const GradientLanes& gradient_j) {
+  using D = simd::Double8;
+  const D s_i = quadratic_form(gradient_i, rx, ry, rz),
+          s_j = quadratic_form(gradient_j, rx, ry, rz);
+  const D product = s_i * s_j, sum = s_i + s_j;
+  const D limiter =
+      zero_unless(greater(product, D::zero()), D::broadcast(4.0) * product / (sum * sum));
+  return v_dot_r - D::broadcast(0.5) * limiter * sum;
+}
 template <class GradientKernel, Formulation form = Formulation::thesis, class Boundary = OpenSpace>
 inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j, const Viscosity& visc,
-                                     const Boundary& boundary = {}) {
+                                     const Boundary& boundary = {},
+                                     const GradientLanes* gradient_i = nullptr,
+                                     const GradientLanes* gradient_j = nullptr) {
   using D = simd::Double8;
   const D rx = boundary.component(i.x - j.x, 0), ry = boundary.component(i.y - j.y, 1);
   const D rz = boundary.component(i.z - j.z, 2);
@@ -201,8 +258,11 @@ inline PairTermLanes pair_term_lanes(const PairLanes& i, const PairLanes& j, con
   const D gx = rx * factor, gy = ry * factor, gz = rz * factor;
   const D vx = i.vx - j.vx, vy = i.vy - j.vy, vz = i.vz - j.vz;
   const D v_dot_r = vx * rx + vy * ry + vz * rz;
-  const D mu = zero_unless(less(v_dot_r, D::zero()),
-                                 h_ij * v_dot_r / (r2 + D::broadcast(visc.eta2) * h_ij * h_ij));
+  const D approach = visc.reconstruct_velocity ? reconstructed_approach_lanes(
+                                                     v_dot_r, rx, ry, rz, *gradient_i, *gradient_j)
+                                               : v_dot_r;
+  const D mu = zero_unless(less(approach, D::zero()),
+                           h_ij * approach / (r2 + D::broadcast(visc.eta2) * h_ij * h_ij));
   const D minus_one = D::broadcast(-1.0);  // x -> -x exactly, as the scalar form's negation
   const D alpha_ij = D::broadcast(0.5) * (i.alpha + j.alpha);
   // switched_fraction() lane by lane: beta alpha_ij / alpha_max with a switch, beta without.
@@ -265,6 +325,9 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
   const double* const alpha = visc.per_particle_alpha ? p.viscosity_alpha.data() : nullptr;
   const double* const energy = p.internal_energy.data();
   const bool conducting = visc.conductivity > 0;
+  // Eigen's Mat3 is column-major: element (a, b) of particle j at 9 j + a + 3 b.
+  const double* const gradient =
+      visc.reconstruct_velocity ? p.velocity_gradient.data()->data() : nullptr;
   const auto n = static_cast<std::ptrdiff_t>(loop_count(active, p.size()));
 #pragma omp parallel for schedule(dynamic, 256) if (n > heavy_parallel_threshold)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -277,6 +340,11 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
                          D::broadcast(alpha ? alpha[i] : visc.alpha),
                          D::broadcast(energy[i])};
     if constexpr (form == Formulation::grad_h) self.omega = D::broadcast(p.omega[i]);
+    GradientLanes self_gradient{}, other_gradient{};  // read only when reconstructing
+    if (gradient)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          self_gradient[3 * a + b] = D::broadcast(gradient[9 * i + a + 3 * b]);
     D ax = D::zero(), ay = D::zero(), az = D::zero();
     D energy_rate = D::zero(), divergence = D::zero(), max_mu = D::zero();
     const auto list = neighbours.of(i);
@@ -292,7 +360,14 @@ void compute_hydro_forces(Particles& p, const tree::NeighbourLists& neighbours,
                             alpha ? D::gather(valid, alpha, j) : D::broadcast(visc.alpha),
                             conducting ? D::gather(valid, energy, j) : D::zero()};
       if constexpr (form == Formulation::grad_h) other.omega = D::gather(valid, p.omega.data(), j);
-      const PairTermLanes t = pair_term_lanes<GradientKernel, form>(self, other, visc, boundary);
+      if (gradient) {
+        const Index j9 = times(j, 9);
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b)
+            other_gradient[3 * a + b] = D::gather(valid, gradient + a + 3 * b, j9);
+      }
+      const PairTermLanes t = pair_term_lanes<GradientKernel, form>(
+          self, other, visc, boundary, &self_gradient, &other_gradient);
       // Unused lanes hold 0/0 from their zero fields: masked out of every sum.
       const D m_j = D::gather(valid, mass, j);
       ax = ax + zero_unless(valid, m_j * t.ax);

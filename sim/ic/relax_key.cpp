@@ -61,9 +61,12 @@ class KeyWriter {
 #define SPHLAB_KEY(member) w.field(#member, member)
 
 void write(KeyWriter& w, const hydro::Viscosity& v) {
-  const auto& [alpha, beta, eta2, per_particle_alpha, conductivity] = v;
+  const auto& [alpha, beta, eta2, per_particle_alpha, conductivity, reconstruct_velocity] = v;
   SPHLAB_KEY(alpha), SPHLAB_KEY(beta), SPHLAB_KEY(eta2), SPHLAB_KEY(per_particle_alpha),
       SPHLAB_KEY(conductivity);
+  // Named only when on, so that the keys of bodies relaxed before there was a choice still
+  // name them.
+  if (reconstruct_velocity) SPHLAB_KEY(reconstruct_velocity);
 }
 void write(KeyWriter& w, const hydro::ViscositySwitch& s) {
   const auto& [kind, alpha_min, alpha_max, decay] = s;

@@ -19,7 +19,7 @@ namespace {
 constexpr std::string_view magic{"sphlab checkpoint\n", 18};
 // Raised whenever the layout changes (a field added to what is written); a file of another
 // version is refused rather than misread.
-constexpr std::uint32_t format_version = 2;
+constexpr std::uint32_t format_version = 3;
 constexpr std::uint32_t byte_order_mark = 0x01020304;
 // Beyond what any machine holds: a count above it is damage, refused before allocating.
 constexpr std::uint64_t max_elements = std::uint64_t{1} << 36;
@@ -49,7 +49,8 @@ std::string printable(std::string_view bytes) {
 }
 
 template <class T>
-constexpr bool is_plain = std::is_arithmetic_v<T> || std::is_same_v<T, Vec3>;
+constexpr bool is_plain =
+    std::is_arithmetic_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, Mat3>;
 
 // Each named field as: name length (u16), name, element size (u8), element count (u64), bytes.
 class Writer {
@@ -294,8 +295,11 @@ void Reader::compound(std::string_view name, T& value) {
 void check_consistent(const Checkpoint& c, const Reader& reader) {
   const std::size_t n = c.gas.size();
   bool same_length = true;
-  std::apply([&](auto... member) { ((same_length &= (c.gas.*member).size() == n), ...); },
-             particle_fields);
+  const auto fits = [&](auto member) {
+    const std::size_t size = (c.gas.*member).size();
+    return size == n || (is_optional_field(member) && size == 0);
+  };
+  std::apply([&](auto... member) { ((same_length &= fits(member)), ...); }, particle_fields);
   if (!same_length) reader.fail("the gas particles' arrays differ in length");
   for (std::size_t i = 0; i < n; ++i)
     if (!c.gas.position[i].allFinite() || !c.gas.velocity[i].allFinite() ||

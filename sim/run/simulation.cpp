@@ -9,6 +9,7 @@
 #include "sim/gravity/point_masses.hpp"
 #include "sim/hydro/density.hpp"
 #include "sim/hydro/forces.hpp"
+#include "sim/hydro/velocity_gradient.hpp"
 #include "sim/integrators/beeman.hpp"
 #include "sim/integrators/leapfrog.hpp"
 #include "sim/sinks/accretion.hpp"
@@ -264,6 +265,9 @@ void Simulation::compute_forces(bool adapt_smoothing) {
     eos::evaluate(config_.eos, gas_.density, gas_.internal_energy, gas_.pressure, gas_.sound_speed,
                   indices);
     phases_.lap(Phase::eos);
+    if (config_.hydro.viscosity.reconstruct_velocity)
+      hydro::compute_velocity_gradient(config_.hydro.kernels.gradient, gas_, neighbours_, active,
+                                       config_.domain);
     hydro::compute_hydro_forces(config_.hydro.kernels.gradient, gas_, neighbours_, viscosity(),
                                 active, config_.domain, config_.hydro.formulation);
     phases_.lap(Phase::hydro_forces);

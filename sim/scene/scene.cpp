@@ -523,6 +523,10 @@ void read_viscosity(TableReader viscosity, HydroConfig& hydro) {
   s.alpha_min = viscosity.number("alpha_min", s.alpha_min, Range::non_negative());
   s.alpha_max = viscosity.number("alpha_max", hydro.viscosity.alpha, Range::non_negative());
   s.decay = viscosity.number("decay", s.decay, Range::positive());
+  // mu_ij from velocities reconstructed to each pair's midpoint (hydro/forces.hpp's
+  // reconstructed_approach): "none", the thesis's eq. (31), by default.
+  hydro.viscosity.reconstruct_velocity =
+      viscosity.choice<bool>("reconstruction", false, {{"none", false}, {"linear", true}});
   if (s.alpha_min > s.alpha_max)
     viscosity.fail("alpha_min", fmt::format("expected alpha_min <= alpha_max ({:g}), got {:g}",
                                             s.alpha_max, s.alpha_min));

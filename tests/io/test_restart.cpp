@@ -38,13 +38,33 @@ using testing::ScratchFolder;
 const fs::path collapse_scene = fs::path(SPHLAB_SOURCE_DIR) / "scenes" / "collapse.toml";
 
 // A small star-forming collapse: block steps, sinks forming and accreting, fmm gravity; a
-// checkpoint every 0.3 s of wall time, so that several fall within the run.
-std::vector<std::string> collapse_run(const fs::path& out, const std::string& integrator) {
-  return {"run", collapse_scene.string(), "--threads", "2", "--out", out.string(),
-          "--set", "resolution.particles=2000", "--set", "resolution.width=64",
-          "--set", "resolution.height=36", "--set", "output.checkpoint_minutes=0.005",
-          "--set", "integrator.type=" + integrator,
-          "--set", std::string("integrator.block=") + (integrator == "leapfrog" ? "true" : "false")};
+// checkpoint every 0.3 s of wall time, so that several fall within the run. "reconstructed" is
+// block leapfrog with the viscosity's velocity reconstruction, whose gradients (an optional
+// field, lent by inactive particles from their last step) must come back to the bit too.
+std::vector<std::string> collapse_run(const fs::path& out, const std::string& method) {
+  const bool reconstructed = method == "reconstructed";
+  const std::string integrator = reconstructed ? "leapfrog" : method;
+  std::vector<std::string> args{
+      "run",
+      collapse_scene.string(),
+      "--threads",
+      "2",
+      "--out",
+      out.string(),
+      "--set",
+      "resolution.particles=2000",
+      "--set",
+      "resolution.width=64",
+      "--set",
+      "resolution.height=36",
+      "--set",
+      "output.checkpoint_minutes=0.005",
+      "--set",
+      "integrator.type=" + integrator,
+      "--set",
+      std::string("integrator.block=") + (integrator == "leapfrog" ? "true" : "false")};
+  if (reconstructed) args.insert(args.end(), {"--set", "physics.viscosity.reconstruction=linear"});
+  return args;
 }
 
 // sphlab ARGS started as a child of this process (not through a shell, so that its pid is the
@@ -143,7 +163,8 @@ TEST_P(Restart, KilledRunResumedWritesWhatTheUninterruptedRunWrites) {
     EXPECT_NE(entry.path().extension(), ".partial") << "a temporary left behind: " << entry.path();
 }
 
-INSTANTIATE_TEST_SUITE_P(BlockStepsAndBeeman, Restart, ::testing::Values("leapfrog", "beeman"));
+INSTANTIATE_TEST_SUITE_P(BlockStepsAndBeeman, Restart,
+                         ::testing::Values("leapfrog", "beeman", "reconstructed"));
 
 TEST(StoppedRun, SigintAndSigtermLeaveAPlayableRunAndItsCheckpoint) {
   for (const int signal : {SIGINT, SIGTERM}) {

@@ -23,6 +23,7 @@ sphlab_test(test_sim_unit LABEL unit
     test_regions.cpp
     test_scene.cpp
     test_particles.cpp
+    test_reconstruction.cpp
   LIBS sphlab_sim GSL::gsl)
 target_compile_definitions(test_sim_unit PRIVATE
   SPHLAB_BINARY="$<TARGET_FILE:sphlab>" SPHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

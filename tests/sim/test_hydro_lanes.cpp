@@ -13,6 +13,7 @@
 #include "sim/hydro/density.hpp"
 #include "sim/hydro/forces.hpp"
 #include "sim/hydro/grad_h.hpp"
+#include "sim/hydro/velocity_gradient.hpp"
 #include "sim/tree/neighbours.hpp"
 #include "sim/tree/octree.hpp"
 
@@ -88,7 +89,11 @@ PairScales pair_scales(const Particles& p, std::size_t i, std::size_t j, const h
     pressure_i /= p.omega[i];
   }
   PairScales s;
-  s.mu = h * v * r.norm() / (r2 + visc.eta2 * h * h);
+  // With the reconstruction, v_ij . r_ij loses up to (s_i + s_j) / 2, each s of size |G| r^2.
+  double approach = v * r.norm();
+  if (visc.reconstruct_velocity)
+    approach += r2 * (p.velocity_gradient[i].norm() + p.velocity_gradient[j].norm());
+  s.mu = h * approach / (r2 + visc.eta2 * h * h);
   const double pi = (visc.alpha * s.mu * 0.5 * (p.sound_speed[i] + p.sound_speed[j]) +
                      visc.beta * s.mu * s.mu) /
                     (0.5 * (p.density[i] + p.density[j]));
@@ -155,6 +160,7 @@ void expect_same_forces(std::size_t n, std::uint64_t seed, const ActiveSet* acti
   set_pressure(c.p);
   set_omega(c.p, seed + 50);
   set_dissipation(c.p, seed);
+  if (visc.reconstruct_velocity) hydro::compute_velocity_gradient<Kernel>(c.p, c.lists);
   Particles scalar = c.p, lanes = c.p;
   hydro::compute_hydro_forces_scalar<Kernel, form>(scalar, c.lists, visc, active);
   hydro::compute_hydro_forces<Kernel, form>(lanes, c.lists, visc, active);
@@ -260,6 +266,19 @@ TEST(HydroLanes, ForcesWithASwitchAndConductivityEqualTheScalarSums) {
   ActiveSet active;
   active.select(3000, [](std::size_t i) { return i % 5 == 2; });
   expect_same_forces<kernels::Spiky>(3000, 16, &active, visc);
+}
+
+// With the viscosity's velocity reconstruction (the gradients of the cloud's random velocities:
+// limiters anywhere between 0 and 1): the same bounds, mu's scale widened by the slopes.
+TEST(HydroLanes, ForcesWithVelocityReconstructionEqualTheScalarSums) {
+  hydro::Viscosity visc;
+  visc.reconstruct_velocity = true;
+  visc.per_particle_alpha = true;
+  expect_same_forces<kernels::Spiky>(3000, 17, nullptr, visc);
+  expect_same_forces<kernels::WendlandC4, Formulation::grad_h>(3000, 18, nullptr, visc);
+  ActiveSet active;
+  active.select(3000, [](std::size_t i) { return i % 3 == 1; });
+  expect_same_forces<kernels::CubicSpline>(3000, 19, &active, visc);
 }
 
 TEST(HydroLanes, ForcesOnAnActiveSubsetEqualTheScalarSums) {

@@ -16,6 +16,7 @@ namespace {
 Particles labelled(std::size_t n) {
   Particles p;
   p.resize(n);
+  p.velocity_gradient.resize(n);  // an optional field, present here
   for (std::size_t i = 0; i < n; ++i) {
     const double x = static_cast<double>(i);
     p.position[i] = Vec3(x, x + 0.1, x + 0.2);
@@ -32,6 +33,7 @@ Particles labelled(std::size_t n) {
     p.step_end[i] = static_cast<std::int64_t>(2 * i);
     p.time_bin[i] = static_cast<std::uint8_t>(i % 40);
     p.body[i] = static_cast<std::uint16_t>(i % 7);
+    p.velocity_gradient[i] = x * Mat3::Identity();
   }
   return p;
 }
@@ -52,6 +54,7 @@ void expect_particle(const Particles& p, std::size_t k, std::size_t i) {
   ASSERT_EQ(p.step_end[k], static_cast<std::int64_t>(2 * i)) << k;
   ASSERT_EQ(p.time_bin[k], i % 40) << k;
   ASSERT_EQ(p.body[k], i % 7) << k;
+  ASSERT_EQ(p.velocity_gradient[k], x * Mat3::Identity()) << k;
 }
 
 // Three permutations in a row through one scratch (its arrays then hold earlier fields' old
@@ -76,6 +79,45 @@ TEST(Particles, PermutingThroughKeptScratchMovesEveryFieldWhole) {
     ASSERT_EQ(p.size(), n);
     ASSERT_EQ(p.omega.size(), n);  // fields not set above keep their length too
   }
+}
+
+// An optional field (Particles::velocity_gradient) is absent until a module allocates it,
+// stays absent through every operation, and once present follows each particle like the rest.
+TEST(Particles, AnOptionalFieldIsAbsentOrWholeThroughEveryOperation) {
+  Particles absent;
+  absent.resize(50);
+  EXPECT_TRUE(absent.velocity_gradient.empty());
+  EXPECT_EQ(absent.omega.size(), 50u);
+  std::vector<std::uint32_t> reverse(50);
+  std::iota(reverse.rbegin(), reverse.rend(), 0u);
+  absent.permute(reverse);
+  std::vector<char> every_third(50, 0);
+  for (std::size_t i = 0; i < 50; i += 3) every_third[i] = 1;
+  absent.remove_if(every_third);
+  const Particles copy = absent;
+  absent.append(copy);
+  EXPECT_EQ(absent.size(), 66u);
+  EXPECT_TRUE(absent.velocity_gradient.empty());
+
+  // Present on one side of an append: zeros for the particles of the side without it.
+  Particles present = labelled(10);
+  present.append(absent);
+  ASSERT_EQ(present.velocity_gradient.size(), 76u);
+  EXPECT_EQ(present.velocity_gradient[9], 9.0 * Mat3::Identity());
+  EXPECT_EQ(present.velocity_gradient[75], Mat3::Zero());
+  Particles later = absent;
+  later.append(labelled(10));
+  ASSERT_EQ(later.velocity_gradient.size(), 76u);
+  EXPECT_EQ(later.velocity_gradient[0], Mat3::Zero());
+  EXPECT_EQ(later.velocity_gradient[75], 9.0 * Mat3::Identity());
+  // Removing and resizing keep it whole.
+  std::vector<char> first_ten(76, 0);
+  std::fill(first_ten.begin(), first_ten.begin() + 10, 1);
+  present.remove_if(first_ten);
+  EXPECT_EQ(present.velocity_gradient.size(), 66u);
+  present.resize(70);
+  EXPECT_EQ(present.velocity_gradient.size(), 70u);
+  EXPECT_EQ(present.velocity_gradient[69], Mat3::Zero());
 }
 
 }  // namespace

@@ -271,6 +271,8 @@ TEST_F(BadScene, ViscositySwitchAndConductivityKeysAreChecked) {
                  {"physics.viscosity.alpha_min", "alpha_min <= alpha_max"});
   expect_refused(sod_scene, "--set physics.viscosity.decay=0",
                  {"physics.viscosity.decay", "expected a number > 0"});
+  expect_refused(sod_scene, "--set physics.viscosity.reconstruction=quadratic",
+                 {"physics.viscosity.reconstruction", R"("none")", R"("linear")"});
   expect_refused(sod_scene, "--set physics.conductivity.alpha_u=2",
                  {"physics.conductivity.alpha_u"});
   expect_refused(sod_scene, "--set physics.conductivity.beta=1",
@@ -421,6 +423,12 @@ TEST(Scene, OverridesReplaceValuesByDottedPath) {
   EXPECT_EQ(moon->particles, 1500u);              // the only gas body takes every particle
   // The circular velocity is added around the planet: v = sqrt(G (M + m) / d).
   EXPECT_NEAR(moon->velocity.norm(), std::sqrt(constants::G * (5.972e24 + 7.342e22) / 25000e3), 1e-6);
+}
+
+TEST(Scene, TheVelocityReconstructionIsOffUnlessNamed) {
+  EXPECT_FALSE(load_scene(sod_scene, {}).physics.hydro.viscosity.reconstruct_velocity);
+  EXPECT_TRUE(load_scene(sod_scene, {"physics.viscosity.reconstruction=linear"})
+                  .physics.hydro.viscosity.reconstruct_velocity);
 }
 
 TEST(Scene, RenderAndCameraChoicesAreReadAsTheirNamedValues) {

@@ -52,10 +52,11 @@ double l1_error(const Particles& gas) {
 
 GreshoSettings gresho_settings(Tier tier) {
   GreshoSettings s;
-  // The modern combination without its conductivity too: Price (2008)'s signal speed
-  // sqrt(|dP| / rho) is not zero in the vortex's balanced pressure gradient, so the conductivity
-  // acts here where it should not.
-  s.methods.push_back(modern_without_conductivity());
+  // The compared three only. Price (2008)'s signal speed sqrt(|dP| / rho) is not zero in the
+  // vortex's balanced pressure gradient, so the conductivity acts here where it should not; with
+  // the velocity reconstruction that costs little (L1 at n = 32: 0.0358 with it, 0.0339
+  // without, validate/README.md), and the run without it no longer earns its minute and a half
+  // of the full run's budget.
   if (tier == Tier::quick) {
     s.resolutions = {16};
     s.methods = {thesis_hydro_method(), modern_hydro_method()};
@@ -123,11 +124,10 @@ GreshoRun gresho_vortex(Context& context, const GreshoSettings& settings,
 namespace {
 
 // L1 at the coarsest resolution, which both tiers run: a guard against a change (no analytic
-// bound exists at one resolution), measured when the case was written.
-const std::map<std::string, double> written_l1 = {{"thesis", 0.3132},
-                                                   {"cubic_switch", 0.1631},
-                                                   {"modern", 0.1165},
-                                                   {"modern_no_conductivity", 0.1118}};
+// bound exists at one resolution), measured when the case was written (the modern one again
+// when the velocity reconstruction joined it, 18 Dec 2026: 0.1165 before).
+const std::map<std::string, double> written_l1 = {
+    {"thesis", 0.3132}, {"cubic_switch", 0.1631}, {"modern", 0.0566}};
 
 std::string ratios(const std::vector<double>& l1) {
   std::string out;
@@ -187,15 +187,16 @@ report::Case gresho_case(Context& context, const GreshoSettings& settings) {
     if (guard != written_l1.end() && coarsest.cells == 16)
       c.checks.push_back(make_check(
           {.name = fmt::format("{}_l1_n{}", method.name, coarsest.cells),
-           .metric = fmt::format("L1(v_phi) at t = {:g}, {} at n = {} ({} particles)",
-                                 settings.end_time, method.label, coarsest.cells,
-                                 coarsest.particles),
+           .metric =
+               fmt::format("L1(v_phi) at t = {:g}, {} at n = {} ({} particles)", settings.end_time,
+                           method.label, coarsest.cells, coarsest.particles),
            .value = coarsest.l1,
            .tolerance = 1.25 * guard->second,
-           .reason = fmt::format("a guard, not a physics bound: {:.4f} measured when the case "
-                                 "was written (18 Dec 2026), + 25 %; the convergence (full run) "
-                                 "is the physics",
-                                 guard->second),
+           .reason = fmt::format(
+               "a guard, not a physics bound: {:.4f} measured when the case "
+               "or its method was last changed (18 Dec 2026), + 25 %; the convergence (full run) "
+               "is the physics",
+               guard->second),
            .verdict = fmt::format("{}: L1(v_phi) = {}.", method.label, listed),
            .seconds = coarsest.seconds,
            .noise = 0.1}));

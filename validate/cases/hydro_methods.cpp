@@ -28,19 +28,22 @@ HydroMethod cubic_switch_hydro_method() {
 }
 
 HydroMethod modern_hydro_method() {
-  HydroMethod m{"modern", "Wendland C4 + grad-h + switch + conductivity", {}};
+  HydroMethod m{"modern", "Wendland C4 + grad-h + switch + conductivity + reconstruction", {}};
   m.hydro.kernels = {kernels::KernelName::wendland_c4, kernels::KernelName::wendland_c4};
   m.hydro.smoothing.target_neighbours = 200;  // Dehnen & Aly (2012), the README's kernel table
   m.hydro.formulation = hydro::Formulation::grad_h;  // h from the density (hydro/grad_h.hpp)
   m.hydro.viscosity_switch = morris_monaghan_switch();
   m.hydro.conductivity = 1.0;  // Price (2008)'s alpha_u
+  // mu_ij from velocities reconstructed to each pair's midpoint (Frontiere et al. 2017; Rosswog
+  // 2020): the switch's alpha then acts on what a linear fit of the flow does not explain.
+  m.hydro.viscosity.reconstruct_velocity = true;
   return m;
 }
 
 HydroMethod modern_without_conductivity() {
   HydroMethod m = modern_hydro_method();
   m.name = "modern_no_conductivity";
-  m.label = "Wendland C4 + grad-h + switch, no conductivity";
+  m.label = "Wendland C4 + grad-h + switch + reconstruction, no conductivity";
   m.hydro.conductivity = 0;
   return m;
 }

@@ -170,12 +170,14 @@ KelvinHelmholtzRun kelvin_helmholtz_run(Context& context, const KelvinHelmholtzS
 
 namespace {
 
-// Fitted growth rates at the coarsest resolution (n = 24), measured when the case was written:
-// guards against a change, since one resolution has no bound of its own.
+// Fitted growth rates at the coarsest resolution (n = 24), measured when the case was written
+// (the modern ones again when the velocity reconstruction joined that method, 18 Dec 2026: they
+// were 2.058 and 1.342 without it): guards against a change, since one resolution has no bound
+// of its own.
 const std::map<std::string, double> written_rate = {{"thesis", 2.890},
-                                                     {"cubic_switch", 2.447},
-                                                     {"modern", 2.058},
-                                                     {"modern_no_conductivity", 1.342}};
+                                                    {"cubic_switch", 2.447},
+                                                    {"modern", 3.345},
+                                                    {"modern_no_conductivity", 2.896}};
 
 }  // namespace
 
@@ -240,10 +242,11 @@ report::Case kelvin_helmholtz_case(Context& context, const KelvinHelmholtzSettin
            .comparison = report::Comparison::within,
            .tolerance = 0.25 * guard->second,
            .expected = guard->second,
-           .reason = fmt::format("a guard, not a physics bound: {:.3f} measured when the case "
-                                 "was written (18 Dec 2026), +- 25 %; the finest resolution's "
-                                 "rate against linear theory is the physics",
-                                 guard->second),
+           .reason = fmt::format(
+               "a guard, not a physics bound: {:.3f} measured when the case "
+               "or its method was last changed (18 Dec 2026), +- 25 %; the finest resolution's "
+               "rate against linear theory is the physics",
+               guard->second),
            .verdict = fmt::format("{}: growth rate {}.", method.label, listed),
            .seconds = coarsest.seconds,
            .noise = 0.1}));

@@ -178,10 +178,11 @@ report::Case noh_case(Context& context, const NohSettings& settings) {
                             {},
                             ""};
   report::Chart front{"Shock radius against time", "t", "r_s", false, false, {}, ""};
-  // The plateau at n = 10 when the case was written, for the guards.
+  // The plateau at n = 10 when the case was written, for the guards (the modern one again when
+  // the velocity reconstruction joined it, 18 Dec 2026: 2.92 before).
   constexpr int guard_cells = 10;
   const std::map<std::string, double> guards = {
-      {"thesis", 4.92}, {"cubic_switch", 4.26}, {"modern", 2.92}};
+      {"thesis", 4.92}, {"cubic_switch", 4.26}, {"modern", 30.3}};
   std::vector<MethodCost> costs;
   std::string convergence_caption;
   const bool full = settings.resolutions.size() >= 3;
@@ -225,8 +226,9 @@ report::Case noh_case(Context& context, const NohSettings& settings) {
            .comparison = report::Comparison::at_least,
            .tolerance = 0.75 * guard->second,
            .reason = fmt::format(
-               "a guard, not the physics: {:.2f} measured when the case was written (18 Dec "
-               "2026), - 25 %; the issue's 10 % of {:.0f} is out of reach here (the inflow's "
+               "a guard, not the physics: {:.2f} measured when the case or its method was "
+               "last changed (18 Dec 2026), - 25 %; the issue's 10 % of {:.0f} is out of reach "
+               "here (the inflow's "
                "viscous preheating at h ~ r_s), and the full run holds the plateau to rising "
                "with resolution",
                guard->second, post),
