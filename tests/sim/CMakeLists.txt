@@ -45,11 +45,11 @@ sphlab_test(test_frame_view LABEL unit
   SOURCES test_frame_view.cpp
   LIBS sphlab_frame_views)
 
-# The gravity, neighbour, hydro-lane and periodic-box tests once more, against the portable lanes (sim/CMakeLists.txt),
+# The gravity, neighbour, hydro-lane, periodic-box and reconstruction tests once more, against the portable lanes (sim/CMakeLists.txt),
 # named portable/<test> so that ctest and its reports tell them from test_sim_unit's.
 if(TARGET sphlab_lanes_portable)
   add_executable(test_sim_portable test_gravity.cpp test_neighbours.cpp test_hydro_lanes.cpp
-                 test_periodic.cpp)
+                 test_periodic.cpp test_reconstruction.cpp)
   target_link_libraries(test_sim_portable PRIVATE sphlab_lanes_portable GTest::gtest_main)
   gtest_discover_tests(test_sim_portable TEST_PREFIX portable/
     PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

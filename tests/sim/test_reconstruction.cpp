@@ -68,6 +68,36 @@ TEST(VelocityGradient, IsExactForALinearFieldOnAnIrregularCloud) {
         << i << " at " << g.p.position[i].transpose();
 }
 
+TEST(VelocityGradient, LanesEqualTheScalarSumsToRoundOff) {
+  std::mt19937_64 random(21);
+  std::normal_distribution<double> gaussian(0, 0.3);
+  Gas g = random_gas(3000, 21, [&](const Vec3& x) {
+    return Vec3(shear_and_compression * x +
+                Vec3(gaussian(random), gaussian(random), gaussian(random)));
+  });
+  Particles scalar = g.p, lanes = g.p;
+  hydro::compute_velocity_gradient_scalar<Kernel>(scalar, g.lists);
+  hydro::compute_velocity_gradient<Kernel>(lanes, g.lists);
+  ActiveSet active;
+  active.select(g.p.size(), [](std::size_t i) { return i % 4 == 1; });
+  Particles subset = g.p;
+  subset.velocity_gradient.assign(subset.size(), Mat3::Constant(7.0));
+  hydro::compute_velocity_gradient<Kernel>(subset, g.lists, &active);
+  // The sums of ~250 terms in eight partial sums against one: ~250 eps of the sum of their
+  // magnitudes, |v_ij| |x_ij| |F| m / rho summed, which is |C| |v_ij| / |x_ij|, of the order of
+  // the noise's 0.3 / h; the inverse of C (condition number tens at the faces) multiplies it.
+  const double scale = 0.3 / 0.25;
+  for (std::size_t i = 0; i < g.p.size(); ++i) {
+    ASSERT_LT((lanes.velocity_gradient[i] - scalar.velocity_gradient[i]).norm(), 1e-11 * scale)
+        << i;
+    if (active.contains(i))
+      ASSERT_LT((subset.velocity_gradient[i] - scalar.velocity_gradient[i]).norm(), 1e-11 * scale)
+          << i;
+    else
+      ASSERT_EQ(subset.velocity_gradient[i], Mat3::Constant(7.0)) << i;  // left as it was
+  }
+}
+
 // The largest |mu_ij| and the viscous heating of each particle, with and without the
 // reconstruction.
 struct Viscous {
