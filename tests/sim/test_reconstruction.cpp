@@ -54,6 +54,16 @@ Gas random_gas(std::size_t n, std::uint64_t seed,
 const Mat3 shear_and_compression =
     (Mat3() << -0.7, 0.4, 0.1, 0.2, -1.1, 0.3, -0.5, 0.6, -0.4).finished();
 
+// A linear flow plus noise of 0.3: gradients of both signs and limiters between 0 and 1.
+Gas noisy_linear_gas(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> gaussian(0, 0.3);
+  return random_gas(n, seed, [&](const Vec3& x) {
+    return Vec3(shear_and_compression * x +
+                Vec3(gaussian(random), gaussian(random), gaussian(random)));
+  });
+}
+
 TEST(VelocityGradient, IsExactForALinearFieldOnAnIrregularCloud) {
   const Vec3 drift(0.3, -0.2, 0.5);
   const Gas g =
@@ -69,12 +79,7 @@ TEST(VelocityGradient, IsExactForALinearFieldOnAnIrregularCloud) {
 }
 
 TEST(VelocityGradient, LanesEqualTheScalarSumsToRoundOff) {
-  std::mt19937_64 random(21);
-  std::normal_distribution<double> gaussian(0, 0.3);
-  Gas g = random_gas(3000, 21, [&](const Vec3& x) {
-    return Vec3(shear_and_compression * x +
-                Vec3(gaussian(random), gaussian(random), gaussian(random)));
-  });
+  Gas g = noisy_linear_gas(3000, 21);
   Particles scalar = g.p, lanes = g.p;
   hydro::compute_velocity_gradient_scalar<Kernel>(scalar, g.lists);
   hydro::compute_velocity_gradient<Kernel>(lanes, g.lists);
@@ -174,13 +179,7 @@ TEST(Reconstruction, LimiterIsVanLeersAndSymmetricInThePair) {
 }
 
 TEST(Reconstruction, ConservesMomentumAndEnergyToRoundOff) {
-  std::mt19937_64 random(11);
-  std::normal_distribution<double> gaussian(0, 0.3);
-  // A linear flow plus noise: gradients of both signs and limiters between 0 and 1.
-  Gas g = random_gas(2000, 11, [&](const Vec3& x) {
-    return Vec3(shear_and_compression * x +
-                Vec3(gaussian(random), gaussian(random), gaussian(random)));
-  });
+  Gas g = noisy_linear_gas(2000, 11);
   for (std::size_t i = 0; i < g.p.size(); ++i) {
     g.p.pressure[i] = 0.4 * g.p.density[i] * g.p.density[i];
     g.p.sound_speed[i] = std::sqrt(0.8 * g.p.density[i]);

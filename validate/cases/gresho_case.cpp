@@ -52,11 +52,8 @@ double l1_error(const Particles& gas) {
 
 GreshoSettings gresho_settings(Tier tier) {
   GreshoSettings s;
-  // The compared three only. Price (2008)'s signal speed sqrt(|dP| / rho) is not zero in the
-  // vortex's balanced pressure gradient, so the conductivity acts here where it should not; with
-  // the velocity reconstruction that costs little (L1 at n = 32: 0.0358 with it, 0.0339
-  // without, validate/README.md), and the run without it no longer earns its minute and a half
-  // of the full run's budget.
+  // The compared three only: with the velocity reconstruction, the conductivity's action in the
+  // vortex's balanced pressure gradient is small (validate/README.md, gresho_vortex).
   if (tier == Tier::quick) {
     s.resolutions = {16};
     s.methods = {thesis_hydro_method(), modern_hydro_method()};
@@ -124,8 +121,7 @@ GreshoRun gresho_vortex(Context& context, const GreshoSettings& settings,
 namespace {
 
 // L1 at the coarsest resolution, which both tiers run: a guard against a change (no analytic
-// bound exists at one resolution), measured when the case was written (the modern one again
-// when the velocity reconstruction joined it, 18 Dec 2026: 0.1165 before).
+// bound exists at one resolution), measured when the case or its method last changed.
 const std::map<std::string, double> written_l1 = {
     {"thesis", 0.3132}, {"cubic_switch", 0.1631}, {"modern", 0.0566}};
 

@@ -170,10 +170,8 @@ KelvinHelmholtzRun kelvin_helmholtz_run(Context& context, const KelvinHelmholtzS
 
 namespace {
 
-// Fitted growth rates at the coarsest resolution (n = 24), measured when the case was written
-// (the modern ones again when the velocity reconstruction joined that method, 18 Dec 2026: they
-// were 2.058 and 1.342 without it): guards against a change, since one resolution has no bound
-// of its own.
+// Fitted growth rates at the coarsest resolution (n = 24), measured when the case or its method
+// last changed: guards against a change, since one resolution has no bound of its own.
 const std::map<std::string, double> written_rate = {{"thesis", 2.890},
                                                     {"cubic_switch", 2.447},
                                                     {"modern", 3.345},

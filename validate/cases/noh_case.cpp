@@ -178,8 +178,7 @@ report::Case noh_case(Context& context, const NohSettings& settings) {
                             {},
                             ""};
   report::Chart front{"Shock radius against time", "t", "r_s", false, false, {}, ""};
-  // The plateau at n = 10 when the case was written, for the guards (the modern one again when
-  // the velocity reconstruction joined it, 18 Dec 2026: 2.92 before).
+  // The plateau at n = 10 when the case or its method last changed, for the guards.
   constexpr int guard_cells = 10;
   const std::map<std::string, double> guards = {
       {"thesis", 4.92}, {"cubic_switch", 4.26}, {"modern", 30.3}};
