@@ -13,6 +13,7 @@ add_library(sphlab_analytic STATIC
   analytic/noh.cpp
   analytic/gresho.cpp
   analytic/lagrangian_1d.cpp
+  analytic/shear_layer.cpp
 )
 target_include_directories(sphlab_analytic PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphlab_analytic PUBLIC sphlab_common GSL::gsl)

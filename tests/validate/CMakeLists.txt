@@ -5,6 +5,7 @@ sphlab_test(test_validate_unit LABEL unit
     test_analytic.cpp
     test_hydro_solutions.cpp
     test_lagrangian_1d.cpp
+    test_shear_layer.cpp
     test_report.cpp
   LIBS sphlab_analytic sphlab_report nlohmann_json::nlohmann_json)
 

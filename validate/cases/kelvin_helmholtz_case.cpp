@@ -1,9 +1,9 @@
 // The Kelvin-Helmholtz instability (McNally, Lyra & Passy 2012, ApJS 201, 18: their box, shear,
-// density contrast 2 and seeded mode, with a sharp interface) in a thin periodic box: the seeded
-// mode's amplitude (their eq. 6-9) against time, its fitted growth rate against the linear
-// rate of a vortex sheet, sigma = k dv sqrt(rho1 rho2) / (rho1 + rho2) (Chandrasekhar 1961,
-// ch. XI, the incompressible limit), for each compared SPH method and the modern one without
-// artificial conductivity.
+// density contrast 2, smoothed layers and seeded mode) in a thin periodic box: the seeded mode's
+// amplitude (their eq. 6-9) against time, its fitted growth rate against the linear rate of
+// their layer (sim/analytic/shear_layer.hpp: the Rayleigh equation with variable density,
+// incompressible), for each compared SPH method and the modern one without artificial
+// conductivity.
 #include "validate/cases/kelvin_helmholtz_case.hpp"
 
 #include <fmt/format.h>
@@ -14,6 +14,7 @@
 
 #include "common/constants.hpp"
 #include "common/stopwatch.hpp"
+#include "sim/analytic/shear_layer.hpp"
 #include "sim/ic/region.hpp"
 #include "sim/run/simulation.hpp"
 #include "validate/cases/box_runs.hpp"
@@ -27,13 +28,33 @@ namespace sphlab::validation {
 namespace {
 
 // McNally et al. (2012), section 2: light gas rho1 = 1 moving at U1 = +0.5 in y < 1/4 and
-// y > 3/4, dense gas rho2 = 2 at U2 = -0.5 between, P = 2.5 everywhere, v_y = 0.01 sin(4 pi x).
-// Their box is 1 x 1 with two wavelengths of the mode; this one is half as wide, x in [0, 0.5],
-// one wavelength: the same periodic flow at half the cost.
+// y > 3/4, dense gas rho2 = 2 at U2 = -0.5 between, each interface smoothed over L = 0.025 (their
+// eq. 1-4), P = 2.5 everywhere, v_y = 0.01 sin(4 pi x). Their box is 1 x 1 with two wavelengths
+// of the mode; this one is half as wide, x in [0, 0.5], one wavelength: the same periodic flow at
+// half the cost.
 constexpr double light = 1, dense = 2, light_speed = 0.5, dense_speed = -0.5, pressure = 2.5;
-constexpr double seed_amplitude = 0.01, wavelength = 0.5, width = 0.5;
-constexpr double lower_interface = 0.25, upper_interface = 0.75;
+constexpr double seed_amplitude = 0.01, wavelength = 0.5, width = 0.5, layer_width = 0.025;
+constexpr double lower_interface = 0.25;
 const double wavenumber = 2 * constants::pi / wavelength;
+
+// One interface's layer, the light gas below (y < 0): the lower interface as it is, the upper
+// one mirrored (height_about_interface).
+analytic::ShearProfile mcnally_layer() {
+  return analytic::mcnally_profile(light, dense, light_speed, dense_speed, layer_width);
+}
+// The height above the nearer interface, counted into the dense gas: y - 1/4 below the box's
+// middle, 3/4 - y above it.
+double height_about_interface(double y) {
+  return y < 0.5 ? y - 0.25 : 0.75 - y;
+}
+
+// The layer's linear growth rate at the seeded wavelength: 3.02, half the vortex sheet's 5.92
+// (k L = 0.31). The two interfaces, one wavelength apart, couple by exp(-2 pi) = 0.2 % in
+// the mode's amplitude, which this leaves out.
+double layer_growth_rate() {
+  static const double rate = analytic::shear_layer_mode(mcnally_layer(), wavenumber).growth_rate;
+  return rate;
+}
 
 // McNally et al.'s eq. (6)-(9), each particle weighted by its volume m / rho (their cells'
 // volumes): the sine and cosine parts of v_y in the mode, weighted by exp(-k |y - interface|)
@@ -52,14 +73,15 @@ double mode_amplitude(const Particles& gas) {
   return 2 * std::sqrt(s * s + c * c) / d;
 }
 
-// The slope of ln M against t over the fit window, and the window used.
+// The slope of ln M against t over the fit window (from `from` until M reaches `until` or t
+// reaches `latest`), and the window used.
 struct Growth {
   double rate = report::not_a_number, start = 0, end = 0;
 };
 Growth fit_growth(const std::vector<double>& t, const std::vector<double>& m, double from,
-                  double until) {
+                  double until, double latest) {
   std::vector<double> ts, logs;
-  for (std::size_t k = 0; k < t.size(); ++k) {
+  for (std::size_t k = 0; k < t.size() && t[k] <= latest + 1e-12; ++k) {
     if (t[k] < from - 1e-12) continue;
     ts.push_back(t[k]);
     logs.push_back(std::log(m[k]));
@@ -94,6 +116,8 @@ KelvinHelmholtzSettings kelvin_helmholtz_settings(Tier tier) {
   if (tier == Tier::quick) {
     s.resolutions = {24};
     s.methods = {thesis_hydro_method(), modern_hydro_method()};
+    // Long enough for the guards' window.
+    s.end_time = s.guard_until;
   }
   return s;
 }
@@ -104,20 +128,22 @@ KelvinHelmholtzRun kelvin_helmholtz_run(Context& context, const KelvinHelmholtzS
   const ThinBox box = thin_box(method, cells, light, 0, 0, width, 1);
   const PhysicsConfig physics = box_physics(method, settings.gamma, box.domain);
   const double mass = box.mass;
-  Particles gas;
-  double realised_light = 0, realised_dense = 0;
-  const auto add = [&](double y_lo, double y_hi, double rho, double u_x, std::uint16_t body) {
-    ic::RegionSpec r = box_region(box, y_lo, y_hi, rho);
-    r.internal_energy = pressure / ((settings.gamma - 1) * rho);
-    r.velocity = ic::SeededShear{Vec3(u_x, 0, 0), seed_amplitude, wavelength};
-    r.body = body;
-    (rho == light ? realised_light : realised_dense) =
-        ic::fit_lattice(r, mass).realised_density(mass);
-    gas.append(ic::fill_region(r, mass, method.hydro.smoothing.target_neighbours));
-  };
-  add(0, lower_interface, light, light_speed, 0);
-  add(lower_interface, upper_interface, dense, dense_speed, 1);
-  add(upper_interface, 1, light, light_speed, 2);
+  // One lattice over the box, each particle's mass m rho(y) / rho1 (McNally et al.'s rho(y) at
+  // one number density: equal masses could only make the jump, by two lattice spacings), v_x =
+  // U(y), and the seed.
+  Particles gas =
+      ic::fill_region(box_region(box, 0, 1, light), mass, method.hydro.smoothing.target_neighbours);
+  const analytic::ShearProfile layer = mcnally_layer();
+  for (std::size_t i = 0; i < gas.size(); ++i) {
+    const double x = gas.position[i].x(), y = gas.position[i].y();
+    const double from_interface = height_about_interface(y);
+    const double rho = layer.density(from_interface);
+    gas.mass[i] = mass * rho / light;
+    gas.velocity[i] =
+        Vec3(layer.velocity(from_interface), seed_amplitude * std::sin(wavenumber * x), 0);
+    // The dense gas (the picture's): the layer's denser half, between the interfaces.
+    gas.body[i] = rho > 0.5 * (light + dense) ? 1 : y < 0.5 ? 0 : 2;
+  }
 
   Simulation sim(physics, std::move(gas), {});
   sim.initialise(true);
@@ -141,14 +167,17 @@ KelvinHelmholtzRun kelvin_helmholtz_run(Context& context, const KelvinHelmholtzS
   run.method = method.name;
   run.cells = cells;
   run.spacing = std::cbrt(mass / light);
-  run.contrast = realised_dense / realised_light;
-  run.linear_rate = wavenumber * (light_speed - dense_speed) * std::sqrt(run.contrast) /
-                    (1 + run.contrast);
+  run.contrast = dense / light;
+  run.linear_rate = layer_growth_rate();
   run.particles = sim.gas().size();
   run.steps = result.steps;
   run.reached_end = result.stable() && std::abs(sim.time() - settings.end_time) < 1e-12;
-  const Growth g = fit_growth(run.t, run.amplitude, settings.fit_from, settings.fit_until);
+  const Growth g =
+      fit_growth(run.t, run.amplitude, settings.fit_from, settings.fit_until, settings.end_time);
   run.growth_rate = run.reached_end ? g.rate : report::not_a_number;
+  const Growth guard =
+      fit_growth(run.t, run.amplitude, settings.fit_from, settings.fit_until, settings.guard_until);
+  run.guard_rate = run.reached_end ? guard.rate : report::not_a_number;
   run.fit_start = g.start;
   run.fit_end = g.end;
   // The dense gas at the end, one z layer of it (the lowest cell's), for the picture.
@@ -172,10 +201,10 @@ namespace {
 
 // Fitted growth rates at the coarsest resolution (n = 24), measured when the case or its method
 // last changed: guards against a change, since one resolution has no bound of its own.
-const std::map<std::string, double> written_rate = {{"thesis", 2.890},
-                                                    {"cubic_switch", 2.447},
-                                                    {"modern", 3.345},
-                                                    {"modern_no_conductivity", 2.896}};
+const std::map<std::string, double> written_rate = {{"thesis", 2.569},
+                                                    {"cubic_switch", 0.715},
+                                                    {"modern", 1.990},
+                                                    {"modern_no_conductivity", 1.924}};
 
 }  // namespace
 
@@ -183,20 +212,25 @@ report::Case kelvin_helmholtz_case(Context& context, const KelvinHelmholtzSettin
   report::Case c;
   c.name = "kelvin_helmholtz";
   c.description = fmt::format(
-      "The Kelvin-Helmholtz instability in McNally, Lyra & Passy (2012)'s setup with a sharp "
-      "interface: light gas rho = 1 at v_x = +0.5 in y < 1/4 and y > 3/4, dense gas rho = 2 at "
-      "v_x = -0.5 between, P = 2.5, gamma = {:.4g}, seeded with v_y = 0.01 sin(4 pi x). A "
+      "The Kelvin-Helmholtz instability in McNally, Lyra & Passy (2012)'s setup: light gas "
+      "rho = 1 at v_x = +0.5 in y < 1/4 and y > 3/4, dense gas rho = 2 at v_x = -0.5 between, "
+      "both rho and v_x relaxing to the mean at each interface as exp(-|y - y_i| / L) with L = "
+      "{:g} (their eq. 1-4), P = 2.5, gamma = {:.4g}, seeded with v_y = 0.01 sin(4 pi x). A "
       "periodic box x in [0, 0.5] (one wavelength; McNally's is two wavelengths wide), y in [0, "
-      "1], a few lattice cells deep in z; equal-mass particles on close-packed (fcc) lattices, n "
-      "cells per unit in the light gas and 2^(1/3) times as many in the dense; global KDK "
-      "leapfrog at C = 0.3. The mode amplitude M(t) is McNally et al.'s (eq. 6-9, each particle "
-      "weighted by its volume m / rho), sampled every {:g}; its growth rate is the slope of ln M "
-      "from t = {:g} until M reaches {:g}, against the linear rate of a vortex sheet, sigma = k "
-      "dv sqrt(rho1 rho2) / (rho1 + rho2) = 5.92 for k = 4 pi, dv = 1 and the contrast 2 "
-      "(Chandrasekhar 1961, incompressible; the shear's Mach number here is 0.5 of the light "
-      "gas's sound speed, which lowers it by a few per cent). The methods: {}.",
-      settings.gamma, settings.sample_interval, settings.fit_from, settings.fit_until,
-      method_list(settings.methods));
+      "1], a few lattice cells deep in z; one close-packed (fcc) lattice of n cells per unit "
+      "over the box, each particle's mass m rho(y) / rho1; global KDK leapfrog at C = 0.3. The "
+      "mode amplitude M(t) is McNally et al.'s (eq. 6-9, each particle weighted by its volume m "
+      "/ rho), sampled every {:g} to t = {:g}; its growth rate is the slope of ln M from t = {:g} "
+      "until M reaches {:g}, against the linear rate of the layer, sigma = {:.3f} for k = 4 pi: "
+      "k Im c of the unstable root of the Rayleigh equation with variable density, "
+      "(rho ((U - c) phi' - U' phi))' = k^2 rho (U - c) phi (sim/analytic/shear_layer.hpp; "
+      "incompressible, the shear's Mach number here being 0.5 of the light gas's sound speed), "
+      "half the vortex sheet's k dv sqrt(rho1 rho2) / (rho1 + rho2) = {:.2f} (Chandrasekhar "
+      "1961) at k L = {:.2f}. The methods: {}.",
+      layer_width, settings.gamma, settings.sample_interval, settings.end_time, settings.fit_from,
+      settings.fit_until, layer_growth_rate(),
+      analytic::vortex_sheet_rate(light, dense, light_speed - dense_speed, wavenumber),
+      wavenumber * layer_width, method_list(settings.methods));
 
   report::Chart amplitude{"Mode amplitude M(t), finest resolution", "t", "M (McNally eq. 9)",
                           false, true, {}, ""};
@@ -234,9 +268,11 @@ report::Case kelvin_helmholtz_case(Context& context, const KelvinHelmholtzSettin
     if (guard != written_rate.end() && coarsest.cells == 24)
       c.checks.push_back(make_check(
           {.name = fmt::format("{}_growth_n{}", method.name, coarsest.cells),
-           .metric = fmt::format("fitted growth rate, {} at n = {} ({} particles)", method.label,
-                                 coarsest.cells, coarsest.particles),
-           .value = coarsest.growth_rate,
+           .metric = fmt::format("fitted growth rate, {} at n = {} ({} particles), t = {:g} to "
+                                 "{:g} at the latest",
+                                 method.label, coarsest.cells, coarsest.particles,
+                                 settings.fit_from, settings.guard_until),
+           .value = coarsest.guard_rate,
            .comparison = report::Comparison::within,
            .tolerance = 0.25 * guard->second,
            .expected = guard->second,
@@ -265,9 +301,9 @@ report::Case kelvin_helmholtz_case(Context& context, const KelvinHelmholtzSettin
            .tolerance = 0.25,
            .expected = 0,
            .reason = "issue 17's target for the modern combination: within 25 % of the linear "
-                     "rate of a vortex sheet (the shear's Mach number, 0.5 of the light gas's "
-                     "sound speed, lowers it by a few per cent; the layer SPH smooths over a "
-                     "kernel width lowers it by more, the less the wavelength is resolved)",
+                     "rate of McNally et al.'s layer (compressibility, at the shear's Mach "
+                     "number of 0.5, lowers it by a few per cent; SPH's kernel widens the layer "
+                     "it resolves, and lowers the rate, the less the layer is resolved)",
            .verdict = fmt::format("{}: growth rate {}.", method.label, listed),
            .seconds = 0,
            .noise = 0.1}));
@@ -298,8 +334,9 @@ report::Case kelvin_helmholtz_case(Context& context, const KelvinHelmholtzSettin
       "slope of the linear-theory line until it saturates near M ~ 0.1-0.3; a method that damps "
       "the shear (constant alpha) or holds the interface with a spurious surface tension (no "
       "conductivity) grows more slowly.";
-  rates.caption = "1 is linear theory's vortex-sheet rate; the target band for the modern "
-                  "combination is 0.75 to 1.25.";
+  rates.caption =
+      "1 is the linear rate of McNally et al.'s layer; the target band for the modern "
+      "combination is 0.75 to 1.25.";
   picture.caption =
       "Where the dense gas ended up: rolled into a Kelvin-Helmholtz billow where the instability "
       "grew, a wavy or flat band where it did not.";

@@ -13,18 +13,23 @@
 namespace sphlab::validation {
 
 struct KelvinHelmholtzSettings {
-  // Close-packed (fcc) lattice cells per unit length of the light gas (rho = 1); the dense gas's
-  // cells are 2^(1/3) shorter (equal masses).
+  // Close-packed (fcc) lattice cells per unit length, one lattice over the box (the dense gas's
+  // particles twice as heavy).
   std::vector<int> resolutions = {24, 32, 48};
   std::vector<HydroMethod> methods;  // kelvin_helmholtz_settings: the compared three and more
   double gamma = 5.0 / 3.0;
-  double end_time = 0.8;
+  // McNally et al.'s layer grows at half the vortex sheet's rate: the mode reaches fit_until
+  // near t = 1.5 at n = 48.
+  double end_time = 1.6;
   double sample_interval = 0.02;
   // The growth rate is fitted to ln M(t) from fit_from until M first reaches fit_until (or the
   // end): after the seeded v_y has rearranged itself into the growing eigenmode, before the
   // mode saturates (McNally et al. 2012, fig. 4).
   double fit_from = 0.3;
   double fit_until = 0.1;
+  // The guards (the coarsest resolution's rate against its value when written) fit the same
+  // window ended here at the latest, which both tiers run to.
+  double guard_until = 1.0;
 };
 KelvinHelmholtzSettings kelvin_helmholtz_settings(Tier tier);
 
@@ -32,9 +37,10 @@ struct KelvinHelmholtzRun {
   std::string method;
   int cells = 0;
   double spacing = 0;         // (m / rho)^(1/3) in the light gas
-  double contrast = 0;        // the lattices' realised density ratio, dense over light
-  double linear_rate = 0;     // k dv sqrt(rho1 rho2) / (rho1 + rho2) for that contrast
+  double contrast = 0;        // dense over light
+  double linear_rate = 0;     // the layer's (sim/analytic/shear_layer.hpp)
   double growth_rate = 0;     // fitted
+  double guard_rate = 0;      // fitted over the guards' window
   double fit_start = 0, fit_end = 0;
   std::size_t particles = 0;
   long steps = 0;
