@@ -16,6 +16,7 @@
 #include "validate/cases/conservation.hpp"
 #include "validate/cases/gresho_case.hpp"
 #include "validate/cases/kelvin_helmholtz_case.hpp"
+#include "validate/cases/radial.hpp"
 #include "validate/cases/registry.hpp"
 #include "validate/report/write_report.hpp"
 
@@ -231,6 +232,45 @@ TEST(SedovCase, EveryMethodGetsItsChecksAndTheBlastConserves) {
   // SPH places the front no finer than its kernel: within the ambient support radius
   // (0.38 at n = 6 for 57 neighbours).
   EXPECT_NEAR(run.shock_radius, run.exact_radius, 0.38);
+}
+
+// A uniform density is its own smoothing with any normalised kernel (to Simpson's error); a
+// step's smoothing crosses half way at the step less the curvature's shift, which vanishes as
+// h / r; and a profile shifted by d is fitted back to d.
+TEST(RadialSmoothing, KeepsAUniformGasAndFitsAShiftedFrontBack) {
+  const std::vector<double> radii = {0.3, 0.5, 0.8};
+  for (const kernels::KernelName k : {kernels::KernelName::poly6, kernels::KernelName::cubic_spline,
+                                      kernels::KernelName::wendland_c4}) {
+    const std::vector<double> uniform =
+        kernel_smoothed([](double) { return 2.0; }, radii, 0.1, k, 0.4, 2);
+    for (const double value : uniform) EXPECT_NEAR(value, 2.0, 1e-6);
+  }
+  // A step from 3 inside r = 0.5 to 1 outside, smoothed over h = 0.01: half way at the step, up
+  // to the sphere's curvature, which tilts the kernel's two halves by about h / r (0.02) of the
+  // jump of 2.
+  const auto step = [](double r) { return r < 0.5 ? 3.0 : 1.0; };
+  const std::vector<double> at_step =
+      kernel_smoothed(step, {0.5}, 0.01, kernels::KernelName::cubic_spline, 0.5, 2);
+  EXPECT_NEAR(at_step[0], 2.0, 0.02 * 2);
+  // and below it: a kernel centred on a sphere's surface holds less of the ball than of the rest.
+  EXPECT_LT(at_step[0], 2.0);
+
+  // The front fit: shells sampling 1.5 x (the smoothed step shifted by 0.013, less 1) + 1.
+  std::vector<double> grid;
+  for (int i = 0; i <= 400; ++i) grid.push_back(0.3 + 0.4 * i / 400.0);
+  const std::vector<double> smoothed =
+      kernel_smoothed(step, grid, 0.05, kernels::KernelName::cubic_spline, 0.5, 2);
+  ShellProfile shells;
+  for (double r = 0.31; r < 0.69; r += 0.0037) {
+    const std::vector<double> f =
+        kernel_smoothed(step, {r - 0.013}, 0.05, kernels::KernelName::cubic_spline, 0.5, 2);
+    shells.radius.push_back(r);
+    shells.density.push_back(1 + 1.5 * (f[0] - 1));
+  }
+  const FrontFit fit = fit_front_shift(shells, grid, smoothed, 1.0, 0.35, 0.65, 0.05);
+  // Linear interpolation of the model on its grid (spacing 1e-3) bounds the recovered shift.
+  EXPECT_NEAR(fit.shift, 0.013, 1e-4);
+  EXPECT_NEAR(fit.scale, 1.5, 1e-3);
 }
 
 TEST(NohCase, EveryMethodGetsItsChecksAndTheImplosionConserves) {

@@ -170,8 +170,12 @@ struct SedovRun {
   std::size_t particles = 0;
   long steps = 0;
   bool reached_end = false;
-  double shock_radius = 0, exact_radius = 0;  // measured and R(t) at the end
+  double shock_radius = 0, exact_radius = 0;  // measured (the front's fit) and R(t) at the end
   double peak_density = 0;                    // the shells' largest mean density
+  double peak_radius = 0;                     // where it lies
+  double smoothed_peak_radius = 0;            // the peak of the exact profile, kernel-smoothed
+  double front_smoothing = 0;                 // the support radius it was smoothed with
+  double front_scale = 0;                     // the fit's scale of the smoothed profile's excess
   double l1_density = 0, l1_velocity = 0, l1_pressure = 0;
   double energy_error = 0, seconds = 0;
   std::vector<double> radius, density;  // every particle, sorted by radius

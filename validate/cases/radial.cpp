@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "common/constants.hpp"
 #include "validate/cases/box_runs.hpp"
 #include "validate/cases/checks.hpp"
 
@@ -104,6 +105,102 @@ double peak_radius(const ShellProfile& p) {
   const double b = (y1 - y0) / (x1 - x0) - a * (x0 + x1);
   const double vertex = a < 0 ? -b / (2 * a) : x1;
   return std::clamp(vertex, x0, x2);
+}
+
+namespace {
+
+// Simpson's rule on n (even) intervals of [a, b].
+template <class F>
+double simpson(const F& f, double a, double b, int n) {
+  const double step = (b - a) / n;
+  double sum = f(a) + f(b);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
+  return sum * step / 3;
+}
+
+}  // namespace
+
+std::vector<double> kernel_smoothed(const std::function<double(double)>& f,
+                                    const std::vector<double>& radii, double h,
+                                    kernels::KernelName kernel, double jump, double r_max) {
+  // G tabulated once: the kernels are polynomials in s / h, so 2048 intervals give G to 1e-12.
+  constexpr int table = 2048;
+  std::vector<double> g(table + 1, 0.0);
+  kernels::with_kernel(kernel, [&](auto w) {
+    const auto integrand = [&](double s) { return decltype(w)::value(s * s, h) * s; };
+    for (int i = 1; i <= table; ++i)
+      g[i] = g[i - 1] + simpson(integrand, h * (i - 1) / table, h * i / table, 4);
+  });
+  const auto cumulative = [&](double x) {
+    const double at = std::clamp(x / h, 0.0, 1.0) * table;
+    const int i = std::min(static_cast<int>(at), table - 1);
+    return g[i] + (at - i) * (g[i + 1] - g[i]);
+  };
+  // f on a fine grid of its own, with the jump kept: one value from either side of it.
+  const double top = r_max + h;
+  const auto f_at = [&](double r) { return f(std::min(r, r_max)); };
+  std::vector<double> out;
+  for (const double r : radii) {
+    const auto integrand = [&](double rp) {
+      return f_at(rp) * rp * (cumulative(std::min(r + rp, h)) - cumulative(std::abs(r - rp)));
+    };
+    const double lo = std::max(0.0, r - h), hi = std::min(top, r + h);
+    double sum = 0;
+    if (jump > lo && jump < hi)
+      sum = simpson(integrand, lo, std::nextafter(jump, 0.0), 200) +
+            simpson(integrand, std::nextafter(jump, top), hi, 200);
+    else
+      sum = simpson(integrand, lo, hi, 400);
+    out.push_back(2 * constants::pi / r * sum);
+  }
+  return out;
+}
+
+FrontFit fit_front_shift(const ShellProfile& profile, const std::vector<double>& grid,
+                         const std::vector<double>& smoothed, double ambient, double r_lo,
+                         double r_hi, double max_shift) {
+  const double first = grid.front(), step = grid[1] - grid[0];
+  const auto model = [&](double r) {
+    const double at = (r - first) / step;
+    if (at < 0 || at >= static_cast<double>(grid.size() - 1)) return ambient;
+    const auto i = static_cast<std::size_t>(at);
+    return smoothed[i] + (at - static_cast<double>(i)) * (smoothed[i + 1] - smoothed[i]);
+  };
+  // For a shift d the best scale is linear least squares; the residual is then searched in d on
+  // a grid a tenth of the model's spacing fine, and refined by the parabola through its least.
+  const auto residual = [&](double d, double* scale) {
+    double fg = 0, ff = 0, gg = 0;
+    for (std::size_t k = 0; k < profile.radius.size(); ++k) {
+      const double r = profile.radius[k];
+      if (r < r_lo || r > r_hi) continue;
+      const double m = model(r - d) - ambient, y = profile.density[k] - ambient;
+      fg += m * y;
+      ff += m * m;
+      gg += y * y;
+    }
+    const double a = ff > 0 ? fg / ff : 0;
+    if (scale) *scale = a;
+    return gg - a * fg;
+  };
+  const double fine = 0.1 * step;
+  const int steps = static_cast<int>(std::ceil(max_shift / fine));
+  int best = -steps;
+  double least = residual(-steps * fine, nullptr);
+  for (int i = -steps + 1; i <= steps; ++i) {
+    const double e = residual(i * fine, nullptr);
+    if (e < least) least = e, best = i;
+  }
+  double d = best * fine;
+  if (best > -steps && best < steps) {
+    const double e0 = residual((best - 1) * fine, nullptr),
+                 e2 = residual((best + 1) * fine, nullptr);
+    const double curvature = e0 - 2 * least + e2;
+    if (curvature > 0) d += 0.5 * fine * (e0 - e2) / curvature;
+  }
+  FrontFit fit;
+  fit.shift = d;
+  residual(d, &fit.scale);
+  return fit;
 }
 
 double l1_norm(const RadialSamples& samples, const std::vector<double>& field, double r_max,

@@ -11,6 +11,7 @@
 #include "sim/core/particles.hpp"
 #include "sim/core/vec.hpp"
 #include "sim/ic/region.hpp"
+#include "sim/kernels/kernel_choice.hpp"
 #include "sim/run/config.hpp"
 #include "validate/cases/hydro_methods.hpp"
 #include "validate/cases/options.hpp"
@@ -69,6 +70,28 @@ double crossing_from_outside(const ShellProfile& profile, double level);
 // The radius of the profile's largest density, refined by the parabola through that shell and
 // its two neighbours (the shell itself at either end).
 double peak_radius(const ShellProfile& profile);
+
+// A radial profile f(r) as an SPH density sum sees the mass it describes: convolved in three
+// dimensions with the kernel of support radius h,
+//   f_h(r) = int f(|r'|) W(|r - r'|, h) d^3 r' = (2 pi / r) int f(r') r' [G(min(r + r', h)) -
+//            G(|r - r'|)] dr',   G(x) = int_0^x W(s, h) s ds,
+// sampled at `radii` (each > 0). f is read on [0, r_max + h] (uniform beyond r_max, as an
+// ambient gas is), split at `jump`, where f may be discontinuous (a shock).
+std::vector<double> kernel_smoothed(const std::function<double(double)>& f,
+                                    const std::vector<double>& radii, double h,
+                                    kernels::KernelName kernel, double jump, double r_max);
+
+// The shift d and scale A for which A (f_h(r - d) - ambient) best fits, in least squares, the
+// shells' density less the ambient one, over the shells with r_lo <= r <= r_hi: where the SPH
+// profile's front lies against the exact one smoothed as SPH smooths it. `smoothed` samples f_h
+// on the uniform grid `grid` (linear in between, the ambient value outside); d is searched
+// within +-max_shift.
+struct FrontFit {
+  double shift = 0, scale = 0;
+};
+FrontFit fit_front_shift(const ShellProfile& profile, const std::vector<double>& grid,
+                         const std::vector<double>& smoothed, double ambient, double r_lo,
+                         double r_hi, double max_shift);
 
 // SPLASH's L1 (as sod_case): the mean over the particles within r_max of |f - f_exact(r)|,
 // over `scale` (the exact profile's largest |f|); `field` one of the samples' own.

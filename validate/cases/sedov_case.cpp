@@ -62,12 +62,46 @@ SedovRun sedov_blast(Context& context, const SedovSettings& settings, const Hydr
   const double t = sim.time();
   run.exact_radius = exact.shock_radius(blast_energy, ambient_density, t);
   const RadialSamples samples = radial_samples(sim.gas(), Vec3::Zero());
-  // The shock at the density's peak: the exact profile rises to its jump at R, and SPH spreads
-  // the jump over a support radius on either side, lowering the peak but leaving it in place
-  // (the half-rise point ahead of it moves out with the kernel: by 0.1 R at n = 20, measured).
   const ShellProfile shells = shell_means(samples, 0.5 * run.spacing, half_side);
   run.peak_density = *std::max_element(shells.density.begin(), shells.density.end());
-  run.shock_radius = peak_radius(shells);
+  run.peak_radius = peak_radius(shells);
+  // The shock where the SPH profile's front lies against the exact profile as SPH's density sum
+  // would see it: the exact density convolved with the method's kernel at the front's own
+  // support radius (the mean h of the particles within 10 % of R). SPH's density is that
+  // convolution of the particles' mass, so a shift between the two is the front's position
+  // error; the raw profile's peak is not (the convolution alone puts it 4 % inside R at n =
+  // 20, where the exact profile piles its mass up behind the jump).
+  double h_sum = 0;
+  std::size_t h_count = 0;
+  const Particles& gas = sim.gas();
+  for (std::size_t i = 0; i < gas.size(); ++i)
+    if (std::abs(gas.position[i].norm() / run.exact_radius - 1) < 0.1)
+      h_sum += gas.smoothing_length[i], ++h_count;
+  run.front_smoothing = h_count > 0 ? h_sum / static_cast<double>(h_count) : report::not_a_number;
+  const double R = run.exact_radius;
+  std::vector<double> exact_grid, exact_density;  // the similarity profile, finely tabulated
+  for (int k = 0; k <= 2000; ++k) {
+    exact_grid.push_back(R * k / 2000.0);
+    exact_density.push_back(
+        exact.state(std::nextafter(R * k / 2000.0, 0.0), t, blast_energy, ambient_density).density);
+  }
+  const auto exact_at = [&](double r) {
+    if (r >= R) return ambient_density;
+    const double at = r / R * 2000;
+    const auto i = static_cast<std::size_t>(at);
+    return exact_density[i] +
+           (at - static_cast<double>(i)) * (exact_density[i + 1] - exact_density[i]);
+  };
+  std::vector<double> grid;
+  for (int k = 0; k <= 400; ++k) grid.push_back(R * (0.5 + k / 400.0));
+  const std::vector<double> smoothed = kernel_smoothed(exact_at, grid, run.front_smoothing,
+                                                       method.hydro.kernels.density, R, half_side);
+  run.smoothed_peak_radius = grid[static_cast<std::size_t>(
+      std::max_element(smoothed.begin(), smoothed.end()) - smoothed.begin())];
+  const FrontFit front = fit_front_shift(shells, grid, smoothed, ambient_density, 0.75 * R,
+                                         R + 1.5 * run.front_smoothing, 0.2 * R);
+  run.shock_radius = R + front.shift;
+  run.front_scale = front.scale;
   const double g = settings.gamma;
   const double reach = l1_reach * run.exact_radius;
   const auto at = [&](double r) { return exact.state(r, t, blast_energy, ambient_density); };
@@ -109,9 +143,13 @@ report::Case sedov_case(Context& context, const SedovSettings& settings) {
       "xi0 = {:.4f} for this gamma (1.0328 for gamma = 1.4), so the shock stands at R = xi0 (E "
       "t^2 / rho)^(1/5) = {:.4f}, {:.2f} inside the faces (the periodic images' blasts never "
       "meet); behind it rho jumps to (gamma + 1) / (gamma - 1) rho = {:.1f}. The measured shock "
-      "radius is where the density in shells half a lattice spacing thick, read from outside, "
-      "has risen half way from the ambient gas to the profile's peak (SPH spreads the jump over "
-      "a support radius). L1 as SPLASH defines it: the mean over the particles within {:.2f} R "
+      "radius is R plus the shift that best fits (least squares, with a free scale of the "
+      "excess over the ambient density) the density in shells half a lattice spacing thick, "
+      "from 0.75 R to R + 1.5 h, to the exact profile convolved with the method's kernel at the "
+      "front's mean support radius h: SPH's density is that convolution of the particles' "
+      "mass, so the shift is where SPH has the front, and the raw profile's peak, which the "
+      "convolution alone moves inside R, is not. L1 as SPLASH defines it: the mean over the "
+      "particles within {:.2f} R "
       "of |rho - rho_exact(r)|, over the post-shock {:.1f}. Every compared hydro method "
       "(validate/cases/hydro_methods.hpp), KDK leapfrog at C = {:g} with global steps.",
       blast_energy, settings.blast_particles, ambient_density, ambient_pressure, g,
@@ -189,11 +227,14 @@ report::Case sedov_case(Context& context, const SedovSettings& settings) {
                         : fmt::format("half the ambient support radius ({:.3f}) over R: SPH "
                                       "places a front no finer than its kernel at n = {}",
                                       support, finest.cells),
-         .verdict = fmt::format("R = {:.4f} against {:.4f} ({:+.1f} %); the shell's peak density "
-                                "{:.2f} of the exact {:.1f}.",
-                                finest.shock_radius, finest.exact_radius,
-                                100 * (finest.shock_radius / finest.exact_radius - 1),
-                                finest.peak_density, (g + 1) / (g - 1)),
+         .verdict = fmt::format(
+             "R = {:.4f} against {:.4f} ({:+.1f} %), the front fitted to the exact profile "
+             "smoothed at h = {:.4f} (scale {:.2f}); the shells' peak density {:.2f} of the exact "
+             "{:.1f}, at {:.4f}, where the smoothed exact profile peaks at {:.4f}.",
+             finest.shock_radius, finest.exact_radius,
+             100 * (finest.shock_radius / finest.exact_radius - 1), finest.front_smoothing,
+             finest.front_scale, finest.peak_density, (g + 1) / (g - 1), finest.peak_radius,
+             finest.smoothed_peak_radius),
          .seconds = finest.seconds,
          .noise = 0.1}));
     c.checks.push_back(
