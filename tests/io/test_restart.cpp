@@ -166,7 +166,8 @@ TEST_P(Restart, KilledRunResumedWritesWhatTheUninterruptedRunWrites) {
 // "reconstructed" is not among them yet: killed and resumed, 1 run in about 5 under load
 // drifts from the uninterrupted one by 1e-10 some 70 steps after the resume, though its
 // checkpoints fall at synchronised states, where every particle's gradient is recomputed
-// (sim/hydro/README.md, "Velocity reconstruction"). The cause is not found.
+// (sim/hydro/README.md, "Velocity reconstruction": the first difference is in the gravity of
+// a Barnes-Hut subset step, every particle field still equal).
 INSTANTIATE_TEST_SUITE_P(BlockStepsAndBeeman, Restart, ::testing::Values("leapfrog", "beeman"));
 
 TEST(StoppedRun, SigintAndSigtermLeaveAPlayableRunAndItsCheckpoint) {
