@@ -163,8 +163,8 @@ TEST_P(Restart, KilledRunResumedWritesWhatTheUninterruptedRunWrites) {
     EXPECT_NE(entry.path().extension(), ".partial") << "a temporary left behind: " << entry.path();
 }
 
-// "reconstructed" is not among them yet: killed and resumed, 1 run in about 5 under load
-// drifts from the uninterrupted one by 1e-10 some 70 steps after the resume, though its
+// "reconstructed" is not among them yet: killed and resumed, 1 run in about 5 to 9 under load
+// drifts from the uninterrupted one by 1e-10 (at one late step, wherever it resumed), though its
 // checkpoints fall at synchronised states, where every particle's gradient is recomputed
 // (sim/hydro/README.md, "Velocity reconstruction": the first difference is in the gravity of
 // a Barnes-Hut subset step, every particle field still equal).
