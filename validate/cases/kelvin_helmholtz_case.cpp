@@ -43,9 +43,9 @@ analytic::ShearProfile mcnally_layer() {
   return analytic::mcnally_profile(light, dense, light_speed, dense_speed, layer_width);
 }
 // The height above the nearer interface, counted into the dense gas: y - 1/4 below the box's
-// middle, 3/4 - y above it.
+// middle, 3/4 - y above it (the mirror image).
 double height_about_interface(double y) {
-  return y < 0.5 ? y - 0.25 : 0.75 - y;
+  return y < 0.5 ? y - lower_interface : 1 - lower_interface - y;
 }
 
 // The layer's linear growth rate at the seeded wavelength: 3.02, half the vortex sheet's 5.92

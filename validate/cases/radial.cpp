@@ -123,7 +123,8 @@ double simpson(const F& f, double a, double b, int n) {
 std::vector<double> kernel_smoothed(const std::function<double(double)>& f,
                                     const std::vector<double>& radii, double h,
                                     kernels::KernelName kernel, double jump, double r_max) {
-  // G tabulated once: the kernels are polynomials in s / h, so 2048 intervals give G to 1e-12.
+  // G tabulated once, Simpson's rule in each of 2048 intervals of [0, h] (the kernels are
+  // polynomials in s / h there), linear in between.
   constexpr int table = 2048;
   std::vector<double> g(table + 1, 0.0);
   kernels::with_kernel(kernel, [&](auto w) {
@@ -136,7 +137,7 @@ std::vector<double> kernel_smoothed(const std::function<double(double)>& f,
     const int i = std::min(static_cast<int>(at), table - 1);
     return g[i] + (at - i) * (g[i + 1] - g[i]);
   };
-  // f on a fine grid of its own, with the jump kept: one value from either side of it.
+  // The outer integral is split at the jump, so that Simpson's rule never straddles it.
   const double top = r_max + h;
   const auto f_at = [&](double r) { return f(std::min(r, r_max)); };
   std::vector<double> out;

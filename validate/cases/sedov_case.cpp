@@ -79,9 +79,8 @@ SedovRun sedov_blast(Context& context, const SedovSettings& settings, const Hydr
       h_sum += gas.smoothing_length[i], ++h_count;
   run.front_smoothing = h_count > 0 ? h_sum / static_cast<double>(h_count) : report::not_a_number;
   const double R = run.exact_radius;
-  std::vector<double> exact_grid, exact_density;  // the similarity profile, finely tabulated
+  std::vector<double> exact_density;  // the similarity profile at R k / 2000, k = 0 .. 2000
   for (int k = 0; k <= 2000; ++k) {
-    exact_grid.push_back(R * k / 2000.0);
     exact_density.push_back(
         exact.state(std::nextafter(R * k / 2000.0, 0.0), t, blast_energy, ambient_density).density);
   }
